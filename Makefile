@@ -1,0 +1,48 @@
+# Two commands on a fresh clone: `make run` and `make test`.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+# Debian packages for headless MuJoCo rendering (MUJOCO_GL=egl, software Mesa).
+DEB_PACKAGES := libegl1 libegl-mesa0 libgl1-mesa-dri libopengl0
+RUN_OUT ?= runs
+
+.PHONY: run test lint typecheck unit bench system-deps clean
+
+run: $(STAMP)
+	$(BIN)/graspkit grasp tomato --out $(RUN_OUT)
+
+test: $(STAMP) lint typecheck unit
+
+lint: $(STAMP)
+	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/ruff format --check src tests benchmarks
+
+typecheck: $(STAMP)
+	$(BIN)/mypy
+
+unit: $(STAMP)
+	MUJOCO_GL=egl $(BIN)/pytest
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/runner_vs_mj_step.py
+
+$(STAMP): pyproject.toml | system-deps
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+system-deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  if [ "$$(id -u)" = 0 ]; then SUDO=""; elif command -v sudo >/dev/null; then SUDO=sudo; \
+	  else echo "need root to install:$$missing" >&2; exit 1; fi; \
+	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+
+clean:
+	rm -rf $(VENV) $(RUN_OUT) .mypy_cache .pytest_cache .ruff_cache

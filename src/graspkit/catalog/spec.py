@@ -1,0 +1,123 @@
+"""Typed description of a graspable object."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
+from types import MappingProxyType
+
+from graspkit.errors import InvalidValueError
+
+__all__ = ["SHAPES", "ObjectSpec"]
+
+# Shape name -> number of MuJoCo half-size parameters.
+SHAPES: Mapping[str, int] = MappingProxyType({"sphere": 1, "ellipsoid": 3, "cylinder": 2, "box": 3})
+
+STANDARD_GRAVITY = 9.81  # m/s^2, MuJoCo's default gravity
+
+NUMERIC_FIELDS = (
+    "size_m",
+    "mass_kg",
+    "friction",
+    "stiffness_n_per_m",
+    "relaxed_fraction",
+    "relaxation_s",
+    "damage_force_n",
+)
+
+
+@dataclass(frozen=True)
+class ObjectSpec:
+    """A graspable object as a primitive shape with contact and damage properties.
+
+    Attributes:
+        name: Catalog key.
+        shape: One of ``SHAPES``.
+        size_m: MuJoCo half-sizes in [m]: sphere ``(r,)``, ellipsoid ``(rx, ry, rz)``,
+            cylinder ``(r, half_height)``, box ``(hx, hy, hz)``. The gripper squeezes along y.
+        mass_kg: Mass in [kg].
+        friction: Coulomb coefficient of the object surface against the rubber pad.
+        stiffness_n_per_m: Instantaneous stiffness of the object's flesh at one contact
+            in [N/m]; ``inf`` for a rigid object.
+        relaxed_fraction: Relaxed over instantaneous stiffness, in (0, 1]; 1 is elastic.
+        relaxation_s: Stress-relaxation time constant of the flesh in [s].
+        damage_force_n: Pad normal force in [N] above which the object bruises or
+            crushes; ``inf`` for an object that cannot be damaged by the gripper.
+        surface: Surface material, e.g. ``"skin"``, ``"wood"``, ``"paper"``.
+        description: One line for listings.
+        sources: Field name -> citation (``"seed 003, sec. 3.2"``) or ``"assumed: ..."``.
+    """
+
+    name: str
+    shape: str
+    size_m: tuple[float, ...]
+    mass_kg: float
+    friction: float
+    stiffness_n_per_m: float
+    relaxed_fraction: float
+    relaxation_s: float
+    damage_force_n: float
+    surface: str = "unknown"
+    description: str = ""
+    sources: Mapping[str, str] = field(default_factory=dict, compare=False)
+
+    def __post_init__(self) -> None:
+        where = f"{self.name}."
+        if self.shape not in SHAPES:
+            raise InvalidValueError(where + "shape", self.shape, f"one of {', '.join(SHAPES)}")
+        sizes = tuple(float(s) for s in self.size_m)
+        object.__setattr__(self, "size_m", sizes)
+        if len(sizes) != SHAPES[self.shape] or not all(0.0 < s < 1.0 for s in sizes):
+            raise InvalidValueError(
+                where + "size_m",
+                list(self.size_m),
+                f"{SHAPES[self.shape]} half-sizes in (0, 1) m for a {self.shape}",
+            )
+        _check_range(where + "mass_kg", self.mass_kg, 0.0, 50.0)
+        _check_range(where + "friction", self.friction, 0.0, 3.0)
+        _check_range(where + "stiffness_n_per_m", self.stiffness_n_per_m, 0.0, math.inf)
+        _check_range(where + "relaxation_s", self.relaxation_s, 0.0, 1e4)
+        _check_range(where + "damage_force_n", self.damage_force_n, 0.0, math.inf)
+        frac = self.relaxed_fraction
+        if not (isinstance(frac, int | float) and 0.0 < frac <= 1.0):
+            raise InvalidValueError(where + "relaxed_fraction", frac, "a number in (0, 1]")
+        if math.isinf(self.stiffness_n_per_m) and frac < 1.0:
+            raise InvalidValueError(
+                where + "relaxed_fraction", frac, "1 for a rigid object (stiffness_n_per_m = inf)"
+            )
+        object.__setattr__(self, "sources", MappingProxyType(dict(self.sources)))
+
+    def to_dict(self) -> dict[str, object]:
+        """All fields as plain values (sources as a dict)."""
+        return {
+            f.name: dict(self.sources) if f.name == "sources" else getattr(self, f.name)
+            for f in fields(self)
+        }
+
+    @property
+    def grasp_width_m(self) -> float:
+        """Extent along the squeeze axis (y) in [m]."""
+        return 2.0 * (self.size_m[1] if self.shape in ("box", "ellipsoid") else self.size_m[0])
+
+    @property
+    def half_height_m(self) -> float:
+        """Half of the vertical extent in [m]; the centre height when resting on a table."""
+        return self.size_m[-1]
+
+    @property
+    def coulomb_force_n(self) -> float:
+        """Per-pad normal force that just holds the weight with two pads, m*g/(2*mu), in [N]."""
+        return self.mass_kg * STANDARD_GRAVITY / (2.0 * self.friction)
+
+    @property
+    def is_rigid(self) -> bool:
+        """True when the flesh stiffness is infinite."""
+        return math.isinf(self.stiffness_n_per_m)
+
+
+def _check_range(name: str, value: object, low: float, high: float) -> None:
+    """Raise unless ``low < value <= high`` (``high`` may be ``inf``)."""
+    number = isinstance(value, int | float) and not isinstance(value, bool)
+    if not (number and low < value <= high):  # type: ignore[operator]
+        raise InvalidValueError(name, value, f"a number in ({low:g}, {high:g}]")

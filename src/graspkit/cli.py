@@ -1,0 +1,236 @@
+"""The ``graspkit`` command line: parse, call one library function, print."""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Any, TypeVar
+
+import numpy as np
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from graspkit import api
+from graspkit.catalog import load_catalog
+from graspkit.errors import GraspkitError
+from graspkit.report.folder import write_episode
+from graspkit.rigs import RIGS
+from graspkit.trace.format import jsonable
+
+__all__ = ["app", "main"]
+
+app = typer.Typer(
+    name="graspkit",
+    help="Adaptive grasping of fragile objects in a simulated, sensor-honest world.",
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+)
+out_console = Console(width=None if sys.stdout.isatty() else 160)
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+CatalogOpt = Annotated[Path | None, typer.Option("--catalog", help="Extra objects in a TOML file.")]
+SetOpt = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--set", help="Override FIELD=VALUE (object field, episode.FIELD, controller.OPTION)."
+    ),
+]
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of tables.")]
+RigOpt = Annotated[str, typer.Option("--rig", help="Rig name (see `graspkit rigs`).")]
+SeedOpt = Annotated[int, typer.Option("--seed", help="Seed of every random draw.")]
+
+
+def _guard(command: F) -> F:
+    """Turn a ``GraspkitError`` into one line on stderr and exit code 2."""
+
+    @functools.wraps(command)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return command(*args, **kwargs)
+        except GraspkitError as err:
+            sys.stderr.write(f"error: {err}\n")
+            raise typer.Exit(2) from None
+
+    return wrapper  # type: ignore[return-value]
+
+
+def _print_json(value: object) -> None:
+    sys.stdout.write(json.dumps(jsonable(value), allow_nan=False) + "\n")
+
+
+@app.command("objects")
+@_guard
+def objects_command(catalog: CatalogOpt = None, as_json: JsonOpt = False) -> None:
+    """List the object catalog with every field of every object."""
+    objects = load_catalog(catalog)
+    if as_json:
+        _print_json(
+            {
+                name: {**spec.to_dict(), "coulomb_force_n": spec.coulomb_force_n}
+                for name, spec in objects.items()
+            }
+        )
+        return
+    table = Table(title="object catalog (sources: graspkit objects --json)")
+    for column in (
+        "name",
+        "shape",
+        "size [mm]",
+        "mass [g]",
+        "friction",
+        "stiffness [N/m]",
+        "relaxed",
+        "tau [s]",
+        "damage [N]",
+        "surface",
+        "mg/2mu [N]",
+    ):
+        table.add_column(
+            column, justify="left" if column in ("name", "shape", "surface") else "right"
+        )
+    for name, s in objects.items():
+        table.add_row(
+            name,
+            s.shape,
+            " ".join(f"{1e3 * v:g}" for v in s.size_m),
+            f"{1e3 * s.mass_kg:g}",
+            f"{s.friction:g}",
+            f"{s.stiffness_n_per_m:g}",
+            f"{s.relaxed_fraction:g}",
+            f"{s.relaxation_s:g}",
+            f"{s.damage_force_n:g}",
+            s.surface,
+            f"{s.coulomb_force_n:.3f}",
+        )
+    out_console.print(table)
+
+
+@app.command("rigs")
+@_guard
+def rigs_command(as_json: JsonOpt = False) -> None:
+    """List the rigs: the seed systems as gripper, sensors and controllers."""
+    rows: list[dict[str, Any]] = []
+    for name, rig in RIGS.items():
+        sensors = [s.name for s in rig.make_sensors(np.random.default_rng(0))]
+        rows.append(
+            {
+                "name": name,
+                "source": rig.source,
+                "description": rig.description,
+                "sensors": sensors,
+                "controllers": list(rig.controllers),
+                "default_controller": rig.default_controller,
+                "default_force_n": rig.default_force_n,
+                "max_force_n": rig.gripper.drive.max_force_n,
+            }
+        )
+    if as_json:
+        _print_json(rows)
+        return
+    table = Table(title="rigs")
+    for column in ("name", "source", "description", "sensors", "controllers", "force range [N]"):
+        table.add_column(column)
+    for row in rows:
+        table.add_row(
+            row["name"],
+            row["source"],
+            row["description"],
+            ", ".join(row["sensors"]),
+            ", ".join(row["controllers"]),
+            f"(0, {row['max_force_n']:g}]",
+        )
+    out_console.print(table)
+
+
+@app.command("grasp")
+@_guard
+def grasp_command(
+    object_name: Annotated[str, typer.Argument(metavar="OBJECT", help="Catalog object name.")],
+    rig: RigOpt = "parallel",
+    controller: Annotated[
+        str | None, typer.Option("--controller", help="Controller of the rig.")
+    ] = None,
+    force: Annotated[
+        float | None, typer.Option("--force", help="Target or constant force [N].")
+    ] = None,
+    seed: SeedOpt = 0,
+    catalog: CatalogOpt = None,
+    assignments: SetOpt = None,
+    out: Annotated[Path, typer.Option("--out", help="Folder for the episode report.")] = Path(
+        "runs"
+    ),
+    as_json: JsonOpt = False,
+    snapshot: Annotated[bool, typer.Option(help="Render a scene snapshot (needs EGL).")] = True,
+) -> None:
+    """Run one grasp episode; write its trace, metadata, figure and snapshot under --out."""
+    result = api.grasp(object_name, rig, controller, force, seed, catalog, assignments or ())
+    folder = write_episode(result, out, snapshot=snapshot)
+    labels = result.labels.to_dict()
+    summary = {
+        "object": object_name,
+        "rig": rig,
+        "controller": result.setup.controller.name,
+        "seed": seed,
+        **labels,
+        "folder": str(folder),
+    }
+    if as_json:
+        _print_json(summary)
+        return
+    table = Table(title=f"grasp: {object_name} on {rig} with {result.setup.controller.name}")
+    table.add_column("label")
+    table.add_column("value", justify="right")
+    for key, value in labels.items():
+        table.add_row(key, _fmt(value))
+    out_console.print(table)
+    out_console.print(f"report written to {folder}/ (trace.parquet, meta.json, figure.png)")
+
+
+@app.command("min-force")
+@_guard
+def min_force_command(
+    object_name: Annotated[str, typer.Argument(metavar="OBJECT", help="Catalog object name.")],
+    rig: RigOpt = "parallel",
+    seed: SeedOpt = 0,
+    catalog: CatalogOpt = None,
+    assignments: SetOpt = None,
+    start: Annotated[
+        float | None, typer.Option("--start", help="Start force of the search [N].")
+    ] = None,
+    out: Annotated[
+        Path | None, typer.Option("--out", help="Also write the search episode here.")
+    ] = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Measure the minimum grip force (seed 003, sec. 2.4) beside Coulomb's m g / (2 mu)."""
+    result = api.min_force(object_name, rig, seed, catalog, assignments or (), start)
+    summary = result.to_dict()
+    if out is not None:
+        summary["folder"] = str(write_episode(result.episode, out, snapshot=False))
+    if as_json:
+        _print_json(summary)
+        return
+    table = Table(title=f"minimum grip force: {object_name} on {rig}")
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    for key, value in summary.items():
+        table.add_row(key, _fmt(value))
+    out_console.print(table)
+
+
+def _fmt(value: object) -> str:
+    if isinstance(value, float):
+        return "n/a" if math.isnan(value) else f"{value:.4g}"
+    return "n/a" if value is None else str(value)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()

@@ -1,0 +1,107 @@
+"""Incremental (velocity-form) PID grip-force control of seed 001."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import StrEnum
+
+from graspkit.control.base import Observation
+from graspkit.control.command import DriveMode, GripCommand
+from graspkit.errors import InvalidValueError
+
+__all__ = ["IncrementalPid", "PidGains", "PidVariant"]
+
+
+class PidVariant(StrEnum):
+    """Which terms are active (seed 001, sec. 5.1 compares all four)."""
+
+    P = "P"
+    PI = "PI"
+    PD = "PD"
+    PID = "PID"
+
+
+@dataclass(frozen=True)
+class PidGains:
+    """Gains of seed 001, sec. 5.2: Kp = 0.3, Ki = 0.65, Kd = 0.001, Ts = 0.1 s.
+
+    Ki = Kp / Ti and Kd = Kp Td, so eq. 54 reads
+    ``u(t) = u(t-1) + Kp [e(t) - e(t-1)] + Ki Ts e(t) + Kd / Ts [e(t) - 2 e(t-1) + e(t-2)]``
+    with ``e = N_ref - N`` in [N] and ``u = omega`` in [rad/s].
+    """
+
+    kp: float = 0.3
+    ki: float = 0.65
+    kd: float = 0.001
+    ts_s: float = 0.1
+    max_speed_rad_s: float = 6.0  # assumed: motor speed limit (anti-windup clamp on u)
+
+    def __post_init__(self) -> None:
+        for name in ("kp", "ki", "kd"):
+            if not getattr(self, name) >= 0:
+                raise InvalidValueError(f"pid.{name}", getattr(self, name), ">= 0")
+        if not self.ts_s > 0:
+            raise InvalidValueError("pid.ts_s", self.ts_s, "a positive period in s")
+
+
+class IncrementalPid:
+    """Drive the motor speed so that the measured grip force tracks a target (seed 001, eq. 54).
+
+    Args:
+        target_n: Reference grip force N_ref in [N].
+        gains: Gains and sample time.
+        variant: Which terms to use.
+    """
+
+    name = "pid"
+    mode = DriveMode.MOTOR_SPEED
+
+    def __init__(
+        self,
+        target_n: float,
+        gains: PidGains | None = None,
+        variant: PidVariant | str = PidVariant.PID,
+    ) -> None:
+        if not target_n > 0:
+            raise InvalidValueError("target_n", target_n, "a positive force in N")
+        try:
+            self.variant = PidVariant(variant)
+        except ValueError:
+            raise InvalidValueError(
+                "pid.variant", variant, f"one of {', '.join(PidVariant)}"
+            ) from None
+        self.target_n = float(target_n)
+        self.gains = gains or PidGains()
+        self.period_s = self.gains.ts_s
+        self._u = 0.0
+        self._e1 = 0.0
+        self._e2 = 0.0
+
+    def reset(self, obs: Observation) -> GripCommand:
+        """Zero the state (u and past errors, as before control starts) and take the first step."""
+        self._u = self._e1 = self._e2 = 0.0
+        return self.update(obs)
+
+    def update(self, obs: Observation) -> GripCommand:
+        """Eq. 54 of seed 001 at one sample."""
+        g = self.gains
+        ki = g.ki if "I" in self.variant else 0.0
+        kd = g.kd if "D" in self.variant else 0.0
+        e = self.target_n - obs.grip_force_n
+        du = g.kp * (e - self._e1) + ki * g.ts_s * e + kd / g.ts_s * (e - 2 * self._e1 + self._e2)
+        self._u = min(max(self._u + du, -g.max_speed_rad_s), g.max_speed_rad_s)
+        self._e2, self._e1 = self._e1, e
+        return GripCommand(DriveMode.MOTOR_SPEED, self._u)
+
+    def describe(self) -> dict[str, object]:
+        """Parameters for the trace metadata."""
+        g = self.gains
+        return {
+            "name": self.name,
+            "variant": str(self.variant),
+            "target_n": self.target_n,
+            "kp": g.kp,
+            "ki": g.ki,
+            "kd": g.kd,
+            "ts_s": g.ts_s,
+        }

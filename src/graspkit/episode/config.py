@@ -1,0 +1,78 @@
+"""Timing and motion of the grasp routine, as one frozen preset."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+from graspkit.errors import InvalidValueError
+
+__all__ = ["EpisodeConfig"]
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    """Settings of one episode. Physics and each controller/sensor keep their own rates.
+
+    Attributes:
+        timestep_s: Physics step in [s].
+        approach_s: Descent from above the object to grasp height, in [s].
+        close_timeout_s: Longest closing before giving up on contact, in [s].
+        contact_threshold_n: Calibrated pad force that counts as contact, in [N].
+        squeeze_s: Controller settles the grip with the object on the table, in [s].
+        small_lift_m: Small lift height in [m] (seed 004, sec. IV: 10 mm).
+        small_lift_s: Small lift duration in [s] (seed 004, sec. VII-A: 1.5 s).
+        lift_m: Further lift in [m].
+        lift_s: Lift duration in [s].
+        hold_s: Hold in the air before the shake, in [s].
+        shake_amplitude_deg: Wrist swing amplitude in [deg] (seed 004, sec. IV: 10 deg).
+        shake_swings: Number of back-and-forth swings (seed 004, sec. IV: twice).
+        shake_period_s: Period of one swing in [s].
+        release_s: Jaws open at the end, in [s].
+        perception_noise_m: Standard deviation of the object position estimate in [m]; seed
+            001 (sec. 4.3) assumes the coordinates are known.
+        grasp_clearance_m: Gap between the pad's lower edge and the table at grasp height, [m].
+        search_step_fraction: Relative force decrement per step of the minimum-force search.
+        search_dwell_s: Time at each force step of the search, in [s].
+        search_slip_m: Object travel relative to the pads that counts as slip, in [m].
+        search_timeout_s: Longest search, in [s].
+    """
+
+    timestep_s: float = 0.002  # ../shared/MUJOCO.md: holds and slips where Coulomb says
+    approach_s: float = 1.0  # assumed
+    close_timeout_s: float = 5.0  # assumed: a full stroke at the close speed is 4 s
+    contact_threshold_n: float = 0.3  # assumed: the FSR reads 0 below activation (~0.6 N)
+    squeeze_s: float = 3.0  # assumed: seed 001's PID settles in about 2 s (Table 3)
+    small_lift_m: float = 0.010  # seed 004, sec. IV
+    small_lift_s: float = 1.5  # seed 004, sec. VII-A
+    lift_m: float = 0.050  # assumed
+    lift_s: float = 1.5  # assumed
+    hold_s: float = 2.0  # assumed
+    shake_amplitude_deg: float = 10.0  # seed 004, sec. IV
+    shake_swings: int = 2  # seed 004, sec. IV
+    shake_period_s: float = 0.5  # assumed: "moved rapidly"
+    release_s: float = 1.0  # assumed
+    perception_noise_m: float = 0.001  # assumed
+    grasp_clearance_m: float = 0.003  # assumed
+    search_step_fraction: float = 0.03  # assumed: 3 % steps keep the search within 10 %
+    search_dwell_s: float = 0.4  # assumed
+    search_slip_m: float = 0.0005  # assumed: 0.5 mm, the issue's visible-slip mark
+    search_timeout_s: float = 60.0  # assumed
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name == "shake_swings":
+                if not (isinstance(value, int) and value >= 0):
+                    raise InvalidValueError(f"episode.{f.name}", value, "a whole number >= 0")
+                continue
+            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
+                raise InvalidValueError(f"episode.{f.name}", value, "a finite number >= 0")
+        if not 1e-4 <= self.timestep_s <= 0.005:
+            raise InvalidValueError(
+                "episode.timestep_s", self.timestep_s, "a step in [0.0001, 0.005] s"
+            )
+        if not 0 < self.search_step_fraction < 0.5:
+            raise InvalidValueError(
+                "episode.search_step_fraction", self.search_step_fraction, "in (0, 0.5)"
+            )

@@ -1,0 +1,61 @@
+"""One exception tree for every error graspkit reports to a user.
+
+Messages are one line, name the offending value and list the valid choices.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+__all__ = [
+    "CatalogError",
+    "GraspkitError",
+    "InvalidValueError",
+    "SimulationError",
+    "UnknownNameError",
+]
+
+
+class GraspkitError(Exception):
+    """Base class of all graspkit errors."""
+
+
+class UnknownNameError(GraspkitError, LookupError):
+    """A name (object, rig, controller, field...) that is not known.
+
+    Attributes:
+        kind: What was looked up, e.g. ``"object"``.
+        name: The name given.
+        choices: The valid names.
+    """
+
+    def __init__(self, kind: str, name: str, choices: Iterable[str], where: str = "") -> None:
+        self.kind = kind
+        self.name = name
+        self.choices = tuple(sorted(choices))
+        valid = ", ".join(self.choices) if self.choices else "none"
+        super().__init__(f"unknown {kind} {name!r}{' ' + where if where else ''}; valid: {valid}")
+
+
+class InvalidValueError(GraspkitError, ValueError):
+    """A value outside its valid range or of the wrong type.
+
+    Attributes:
+        field: The field or argument name.
+        value: The value given.
+        expected: A human description of the valid values.
+    """
+
+    def __init__(self, field: str, value: object, expected: str) -> None:
+        self.field = field
+        self.value = value
+        self.expected = expected
+        super().__init__(f"invalid {field}={value!r}: expected {expected}")
+
+
+class CatalogError(GraspkitError):
+    """A catalog file that cannot be read or parsed."""
+
+
+class SimulationError(GraspkitError):
+    """The physics went wrong (diverged, NaN state)."""

@@ -1,0 +1,123 @@
+"""The episode figure: pad force, command and object height against time, phases shaded."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+
+from graspkit.control.command import DriveMode
+from graspkit.episode.routine import CONTROLLED, Phase
+from graspkit.episode.runner import EpisodeResult
+
+__all__ = ["plot_episode", "shade_phases"]
+
+_PHASE_COLOURS = ("#f2f2f2", "#e3ecf7")
+_MODE_UNITS = {
+    DriveMode.FORCE: ("force command", "N", 1.0),
+    DriveMode.MOTOR_SPEED: ("motor speed command", "rad/s", 1.0),
+    DriveMode.WIDTH: ("width command", "mm", 1e3),
+}
+
+
+def shade_phases(ax: Axes, time_s: np.ndarray, phase: np.ndarray, label: bool) -> None:
+    """Shade alternating phase spans; name them above the axes when ``label``."""
+    names = list(Phase)
+    edges = np.flatnonzero(np.diff(phase)) + 1
+    starts = np.r_[0, edges]
+    ends = np.r_[edges, len(phase) - 1]
+    for i, (a, b) in enumerate(zip(starts, ends, strict=True)):
+        ax.axvspan(time_s[a], time_s[b], color=_PHASE_COLOURS[i % 2], zorder=0, lw=0)
+        if label:
+            ax.text(
+                (time_s[a] + time_s[b]) / 2,
+                1.02,
+                names[phase[a]].value.replace("_", " "),
+                transform=ax.get_xaxis_transform(),
+                ha="center",
+                va="bottom",
+                fontsize=7,
+                rotation=30,
+            )
+
+
+def plot_episode(result: EpisodeResult, path: str | Path) -> Path:
+    """Write the three-panel episode figure as a PNG."""
+    t = result.time_s
+    fig, axes = plt.subplots(3, 1, figsize=(9, 7.5), sharex=True, constrained_layout=True)
+    force_ax, cmd_ax, z_ax = axes
+    for ax in axes:
+        shade_phases(ax, t, result.phase, label=ax is force_ax)
+        ax.grid(alpha=0.3)
+    force_ax.plot(
+        t, result.truth_column("pad_l_force_n"), color="C0", lw=1.2, label="pad L (truth)"
+    )
+    force_ax.plot(
+        t, result.truth_column("pad_r_force_n"), color="C1", lw=1.0, ls="--", label="pad R (truth)"
+    )
+    grip = [s.name for s in result.sensors if s.name in result.setup.rig.grip_sensors]
+    for name in grip:
+        force_ax.plot(
+            t, result.sensor_values(name), lw=0.8, alpha=0.8, label=f"{name} (calibrated)"
+        )
+    limit = result.setup.obj.damage_force_n
+    top = float(np.nanmax(result.truth_column("pad_l_force_n"))) * 1.2 + 0.2
+    if math.isfinite(limit) and limit < 2 * top:
+        force_ax.axhline(limit, color="red", lw=0.8, ls=":", label=f"damage limit {limit:g} N")
+    force_ax.set_ylabel("pad normal force [N]")
+    force_ax.legend(loc="upper right", fontsize=7, ncol=2)
+
+    controlled = np.isin(result.phase, [list(Phase).index(p) for p in CONTROLLED])
+    for code, mode in enumerate(DriveMode):
+        rows = controlled & (result.cmd_mode == code)
+        if not rows.any():
+            continue
+        name, unit, scale = _MODE_UNITS[mode]
+        cmd_ax.plot(
+            t,
+            np.where(rows, result.cmd_value * scale, np.nan),
+            color="C3",
+            lw=1.2,
+            label=f"controller {name}",
+        )
+        cmd_ax.set_ylabel(f"{name} [{unit}]")
+    motor_ax = cmd_ax.twinx()
+    motor_ax.plot(t, result.drive_force_n, color="0.45", lw=0.8, alpha=0.8, label="motor force")
+    motor_ax.set_ylabel("motor force per pad [N]", color="0.4")
+    lines = cmd_ax.get_legend_handles_labels()
+    more = motor_ax.get_legend_handles_labels()
+    cmd_ax.legend(lines[0] + more[0], lines[1] + more[1], loc="upper right", fontsize=7)
+
+    z = result.truth_column("object_pos_z")
+    mount = result.truth_column("mount_z_m")
+    grasp_row = int(np.argmax(result.phase >= list(Phase).index(Phase.SQUEEZE)))
+    z_ax.plot(t, 1e3 * (z - z[0]), color="C2", lw=1.2, label="object height (truth)")
+    z_ax.plot(
+        t,
+        1e3 * (mount - mount[grasp_row]),
+        color="0.5",
+        lw=0.8,
+        ls="--",
+        label="gripper height from grasp",
+    )
+    z_ax.set_ylabel("height change [mm]")
+    z_ax.set_xlabel("time [s]")
+    z_ax.legend(loc="upper left", fontsize=7)
+
+    setup, labels = result.setup, result.labels
+    fig.suptitle(
+        f"{setup.rig.name} / {setup.obj.name} / {setup.controller.name} (seed {setup.seed}): "
+        f"success={labels.success} stable={labels.stable} slip={labels.slip_mm:.2f} mm "
+        f"peak={labels.peak_force_n:.2f} N damaged={labels.damaged}",
+        fontsize=9,
+    )
+    out = Path(path)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out

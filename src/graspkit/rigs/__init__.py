@@ -1,0 +1,10 @@
+"""The seed systems as rig presets, in one registry."""
+
+from graspkit.registry import Registry
+from graspkit.rigs.base import ControllerFactory, Rig
+from graspkit.rigs.parallel import PARALLEL
+
+__all__ = ["RIGS", "ControllerFactory", "Rig"]
+
+RIGS: Registry[Rig] = Registry("rig")
+RIGS.register(PARALLEL.name, PARALLEL)

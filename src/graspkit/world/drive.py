@@ -1,0 +1,92 @@
+"""Actuator model of the jaw drive: grip command -> motor force, every physics step."""
+
+from __future__ import annotations
+
+import math
+
+from graspkit.control.command import DriveMode, GripCommand
+from graspkit.world.gripper import ParallelGripperSpec
+
+__all__ = ["JawDrive"]
+
+
+class JawDrive:
+    """Motor and servo firmware of the parallel gripper.
+
+    ``FORCE`` drives the motor current directly. ``MOTOR_SPEED`` integrates the jaw speed
+    ``dx/dt = omega L2 cos(theta)`` (seed 001, eqs. 44 and 51) into a position set-point;
+    ``WIDTH`` sets it directly. A position set-point is held by a bounded PD servo, so a jaw
+    blocked by the object presses with the force the set-point error asks for, up to the
+    motor's limit. Positions are per jaw, from fully open.
+
+    Args:
+        gripper: Geometry and drive parameters.
+        timestep_s: Physics step in [s].
+    """
+
+    def __init__(self, gripper: ParallelGripperSpec, timestep_s: float) -> None:
+        self.spec = gripper.drive
+        self.stroke_m = gripper.stroke_per_jaw_m
+        self.max_opening_m = gripper.max_opening_m
+        self.dt = timestep_s
+        self.command = GripCommand(DriveMode.WIDTH, gripper.max_opening_m)
+        self.target_m = 0.0
+        self.force_n = 0.0
+        spec = self.spec
+        # Plain floats for the per-step law.
+        self._sin_open = math.sin(spec.theta_open_rad)
+        self._windup_m = spec.max_force_n / spec.servo_kp_n_per_m
+        self._limit = spec.max_force_n
+        self._kp = spec.servo_kp_n_per_m
+        self._half_kd = 0.5 * spec.servo_kd_n_s_per_m
+        self._top_speed = spec.max_motor_speed_rad_s
+        self._inv_link = 1.0 / spec.link_length_m
+        self._link_dt = spec.link_length_m * timestep_s
+
+    def set_command(self, command: GripCommand, closure_m: float) -> None:
+        """Take a new command; ``closure_m`` (both jaws' travel) seeds a bumpless switch."""
+        if command.mode is DriveMode.WIDTH:
+            self.target_m = self._clip((self.max_opening_m - command.value) / 2)
+        elif self.command.mode is DriveMode.FORCE:
+            self.target_m = closure_m / 2
+        self.command = command
+
+    def link_angle_rad(self, jaw_m: float) -> float:
+        """Driving-link angle for a jaw travel in [m]: ``x = L2 (sin theta - sin theta_open)``."""
+        s = jaw_m / self.spec.link_length_m + self._sin_open
+        return math.asin(min(max(s, -1.0), 1.0))
+
+    def motor_force(self, closure_m: float, closure_vel_m_s: float) -> float:
+        """Motor force per pad in [N] for the current jaw state; call once per physics step.
+
+        This runs at the physics rate, so it is written for speed: plain float arithmetic.
+        """
+        limit = self._limit
+        command = self.command
+        if command.mode is DriveMode.FORCE:
+            force = command.value
+        else:
+            jaw = 0.5 * closure_m
+            target = self.target_m
+            if command.mode is DriveMode.MOTOR_SPEED:
+                top = self._top_speed
+                omega = command.value
+                omega = top if omega > top else -top if omega < -top else omega
+                # cos(theta) from sin(theta) = x / L2 + sin(theta_open), seed 001 eqs. 44, 51
+                s = target * self._inv_link + self._sin_open
+                cos_theta = math.sqrt(1.0 - s * s) if -1.0 < s < 1.0 else 0.0
+                target += omega * cos_theta * self._link_dt
+                # Firmware anti-windup: the set-point never leads a stalled jaw by more than
+                # the travel that saturates the motor.
+                low, high = jaw - self._windup_m, jaw + self._windup_m
+                target = low if target < low else high if target > high else target
+                target = (
+                    0.0 if target < 0.0 else self.stroke_m if target > self.stroke_m else target
+                )
+                self.target_m = target
+            force = self._kp * (target - jaw) - self._half_kd * closure_vel_m_s
+        self.force_n = limit if force > limit else -limit if force < -limit else force
+        return self.force_n
+
+    def _clip(self, jaw_m: float) -> float:
+        return min(max(jaw_m, 0.0), self.stroke_m)
