@@ -65,14 +65,16 @@ def resolve_object(
     return override_object(spec, overrides) if overrides else spec
 
 
-def episode_config(overrides: Mapping[str, str]) -> EpisodeConfig:
-    """The default routine with ``episode.`` overrides applied.
+def episode_config(
+    overrides: Mapping[str, str], base: EpisodeConfig | None = None
+) -> EpisodeConfig:
+    """A routine (the default, or ``base``) with ``episode.`` overrides applied.
 
     Raises:
         UnknownNameError: A field ``EpisodeConfig`` does not have.
         InvalidValueError: A value that does not parse or is out of range.
     """
-    config = EpisodeConfig()
+    config = base or EpisodeConfig()
     fields = {f.name: f for f in dataclasses.fields(config)}
     hints = typing.get_type_hints(EpisodeConfig)
     changes: dict[str, Any] = {}
@@ -103,8 +105,8 @@ def grasp(
     the_rig: Rig = RIGS[rig]
     overrides = parse_overrides(assignments)
     obj = resolve_object(object_name, catalog, overrides.object)
-    config = episode_config(overrides.episode)
-    ctrl = the_rig.controller(controller, force_n, overrides.controller)
+    config = episode_config(overrides.episode, the_rig.config)
+    ctrl = the_rig.controller(controller, force_n, overrides.controller, obj.damage_force_n)
     return run_episode(EpisodeSetup(the_rig, obj, ctrl, config, seed))
 
 
@@ -124,4 +126,5 @@ def min_force(
             "option", next(iter(overrides.controller)), (), "of the minimum-force search"
         )
     obj = resolve_object(object_name, catalog, overrides.object)
-    return find_min_force(the_rig, obj, episode_config(overrides.episode), seed, start_n)
+    config = episode_config(overrides.episode, the_rig.config)
+    return find_min_force(the_rig, obj, config, seed, start_n)

@@ -127,7 +127,9 @@ def rigs_command(as_json: JsonOpt = False) -> None:
                 "sensors": sensors,
                 "controllers": list(rig.controllers),
                 "default_controller": rig.default_controller,
-                "default_force_n": rig.default_force_n,
+                "default_force_n": {
+                    c: rig.controller_forces.get(c, rig.default_force_n) for c in rig.controllers
+                },
                 "max_force_n": rig.gripper.drive.max_force_n,
             }
         )

@@ -4,14 +4,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from graspkit.catalog.spec import ObjectSpec
 from graspkit.control.step_down import ForceStepDown
 from graspkit.episode.config import EpisodeConfig
 from graspkit.episode.routine import MIN_FORCE_PHASES
 from graspkit.episode.runner import EpisodeResult, EpisodeSetup, run_episode
-from graspkit.rigs.base import Rig
 from graspkit.sensors.unit import DisplacementGauge
+
+if TYPE_CHECKING:
+    from graspkit.rigs.base import Rig
 
 __all__ = ["MinForceResult", "find_min_force"]
 

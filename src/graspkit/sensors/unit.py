@@ -1,8 +1,9 @@
-"""Sensors as mounted on a rig: a chain bound to one truth channel, sampled at a rate."""
+"""Sensors as mounted on a rig: a chain bound to truth channels, sampled at a rate."""
 
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -18,7 +19,12 @@ __all__ = ["DisplacementGauge", "ForceSensorUnit", "Sensor", "calibrated_fsr"]
 
 
 class Sensor(Protocol):
-    """A sampled sensor: one truth channel in, integer counts and a calibrated value out."""
+    """A sampled sensor: truth channels in, integer counts and a calibrated value out.
+
+    The runner calls ``reset`` once per episode with physical facts of the scene (e.g. the
+    pad-object friction a slip sensor's contact model needs), then ``sample`` at ``rate_hz``
+    with the current values of ``truth_columns``.
+    """
 
     @property
     def name(self) -> str:
@@ -26,8 +32,8 @@ class Sensor(Protocol):
         ...
 
     @property
-    def truth(self) -> str:
-        """Name of the truth column it reads."""
+    def truth_columns(self) -> tuple[str, ...]:
+        """Names of the truth columns it reads, in the order ``sample`` receives them."""
         ...
 
     @property
@@ -40,8 +46,12 @@ class Sensor(Protocol):
         """Unit of the calibrated value."""
         ...
 
-    def sample(self, truth_value: float, rng: np.random.Generator) -> tuple[int, float]:
-        """Counts and calibrated value for one sample of the truth channel."""
+    def reset(self, facts: Mapping[str, object]) -> None:
+        """Start an episode (clear internal state, take scene facts)."""
+        ...
+
+    def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[int, float]:
+        """Counts and calibrated value for the current truth values."""
         ...
 
     def describe(self) -> dict[str, object]:
@@ -76,9 +86,17 @@ class ForceSensorUnit:
         # filled on first use of each code.
         object.__setattr__(self, "_force_of_counts", [None] * self.chain.adc.levels)
 
-    def sample(self, truth_value: float, rng: np.random.Generator) -> tuple[int, float]:
-        """Counts and calibrated force in [N] for a true pad force in [N]."""
-        counts = self.chain.counts(truth_value, rng)
+    @property
+    def truth_columns(self) -> tuple[str, ...]:
+        """The one truth column it reads."""
+        return (self.truth,)
+
+    def reset(self, facts: Mapping[str, object]) -> None:
+        """Stateless: nothing to reset."""
+
+    def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[int, float]:
+        """Counts and calibrated force in [N] for a true pad force ``truth[0]`` in [N]."""
+        counts = self.chain.counts(float(truth[0]), rng)
         force = self._force_of_counts[counts]
         if force is None:
             force = self._force_of_counts[counts] = self.calibration.force_n(counts)
@@ -114,9 +132,17 @@ class DisplacementGauge:
     rate_hz: float = 100.0
     unit: str = "m"
 
-    def sample(self, truth_value: float, rng: np.random.Generator) -> tuple[int, float]:
+    @property
+    def truth_columns(self) -> tuple[str, ...]:
+        """The one truth column it reads."""
+        return (self.truth,)
+
+    def reset(self, facts: Mapping[str, object]) -> None:
+        """Stateless: nothing to reset."""
+
+    def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[int, float]:
         """Counts of ``resolution_m`` and the height in [m]."""
-        counts = round(truth_value / self.resolution_m)
+        counts = round(float(truth[0]) / self.resolution_m)
         return counts, counts * self.resolution_m
 
     def describe(self) -> dict[str, object]:

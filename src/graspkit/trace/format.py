@@ -24,7 +24,8 @@ FORMAT = "graspkit-trace/1"
 
 def episode_table(result: EpisodeResult) -> pa.Table:
     """Columns: ``t_s``, ``phase``, ``<sensor>.counts|value|fresh``, ``cmd.*``, ``drive.*``,
-    ``damaged`` and ``truth.<channel>``; one row per physics step."""
+    ``damaged``, ``ctrl.<status>`` (what the controller reports of itself) and
+    ``truth.<channel>``; one row per physics step."""
     columns: dict[str, pa.Array] = {
         "t_s": pa.array(result.time_s),
         "phase": _categorical(result.phase, [str(p) for p in Phase]),
@@ -39,6 +40,8 @@ def episode_table(result: EpisodeResult) -> pa.Table:
     columns["drive.target_m"] = pa.array(result.drive_target_m)
     pads = np.maximum(result.truth_column("pad_l_force_n"), result.truth_column("pad_r_force_n"))
     columns["damaged"] = pa.array(damage_mask(pads, result.setup.obj))
+    for key, values in result.status.items():
+        columns[f"ctrl.{key}"] = pa.array(values)
     for i, name in enumerate(result.truth_columns):
         columns[f"truth.{name}"] = pa.array(result.truth[:, i])
     return pa.table(columns)

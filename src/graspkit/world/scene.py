@@ -38,6 +38,8 @@ class SceneOptions:
         noslip_iterations: Post-solver iterations that remove creep below the Coulomb limit.
         table_friction: Coulomb coefficient between object and table.
         contact_timeconst_s: Pad-contact solref time constant in [s] (at least 2 steps).
+        object_gravcomp: Fraction of the object's weight cancelled (1: it floats, for
+            experiments that load the grip from outside, like a pulled block on a slide).
     """
 
     timestep_s: float = 0.002
@@ -45,6 +47,7 @@ class SceneOptions:
     noslip_iterations: int = 10
     table_friction: float = 0.5  # assumed
     contact_timeconst_s: float = 0.004  # assumed: two physics steps
+    object_gravcomp: float = 0.0
 
     def __post_init__(self) -> None:
         if not 1e-4 <= self.timestep_s <= 0.005:
@@ -165,7 +168,7 @@ def build_scene_xml(
         rgba="0 0 0 0",
     )
     _add_mount(world, gripper, obj, chain, options, mount_start_m)
-    _add_object(world, obj, pose)
+    _add_object(world, obj, pose, options.object_gravcomp)
     _add_transmission(root, gripper)
     _add_sensors(root)
     return ET.tostring(root, encoding="unicode")
@@ -318,7 +321,7 @@ def _add_jaw(
     )
 
 
-def _add_object(world: ET.Element, obj: ObjectSpec, pose: ObjectPose) -> None:
+def _add_object(world: ET.Element, obj: ObjectSpec, pose: ObjectPose, gravcomp: float) -> None:
     half_yaw = pose.yaw_rad / 2
     body = ET.SubElement(
         world,
@@ -326,6 +329,7 @@ def _add_object(world: ET.Element, obj: ObjectSpec, pose: ObjectPose) -> None:
         name="object",
         pos=_v((pose.x_m, pose.y_m, obj.half_height_m)),
         quat=_v((math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw))),
+        gravcomp=_f(gravcomp),
     )
     ET.SubElement(body, "freejoint", name="object")
     ET.SubElement(
@@ -392,6 +396,11 @@ TRUTH_SENSORS: tuple[tuple[str, str, dict[str, str]], ...] = (
     (
         "object_vel_in_palm",
         "framelinvel",
+        {"objtype": "xbody", "objname": "object", "reftype": "xbody", "refname": "palm"},
+    ),
+    (
+        "object_angvel_in_palm",
+        "frameangvel",
         {"objtype": "xbody", "objname": "object", "reftype": "xbody", "refname": "palm"},
     ),
     ("jaw_closure_m", "tendonpos", {"tendon": "closure"}),

@@ -1,0 +1,152 @@
+"""Seed 003's grip control: hold the finger distance, close by the ANFIS increment on slip."""
+
+from __future__ import annotations
+
+import math
+from typing import Protocol
+
+from graspkit.control.base import Observation
+from graspkit.control.command import DriveMode, GripCommand
+from graspkit.errors import InvalidValueError
+from graspkit.slip.detector import Detection, SensorHealth, SlipDetector
+from graspkit.slip.trend import Trend
+
+__all__ = ["SlipAnfisController", "TwoInputModel"]
+
+_HEALTH_CODES = {health: i for i, health in enumerate(SensorHealth)}
+
+
+class TwoInputModel(Protocol):
+    """Anything that maps (normal force [N], detail coefficient [V]) to Delta d [mm]."""
+
+    def predict(self, *inputs: float) -> float:
+        """Delta d for the inputs."""
+        ...
+
+
+class SlipAnfisController:
+    """Close to a contact force, then act on the finger distance only when slip is detected.
+
+    "The detail coefficients and the normal gripping force were applied as input of the
+    controller ... the increment Delta d of distance between the two fingers of end
+    effector was taken as the output" (seed 003, sec. 2.4). Positive Delta d closes the
+    fingers (assumed: the trained outputs are mostly positive and slip calls for more grip),
+    in millimetres (assumed: the paper gives no unit). The model's dwt centres are all
+    positive (0.26-0.39), so the coefficient's magnitude is fed.
+
+    Args:
+        model: The ANFIS (or any two-input model), e.g. ``seed003_model()``.
+        initial_force_n: Contact force the fingers close to before slip control starts
+            (seed 003, sec. 3.2: 1.2 N for the tomato).
+        max_force_n: Force never to exceed (the object's limit), in [N].
+        approach_m_s: Width decrease per second while closing to the contact force, [m/s].
+        refractory_s: Time after an increment during which new detections are ignored so
+            the grip can respond, in [s] (assumed).
+        max_step_m: Largest single width change in [m] (assumed safety clamp).
+        sample_s: Control period in [s]: one tick per slip-sensor sample.
+        slip_channel: Reading of the slip sensor in [V].
+        width_channel: Reading of the jaw encoder in [m].
+        detector: Slip detector (default: seed 003's rules at ``sample_s``).
+    """
+
+    name = "anfis"
+    mode = DriveMode.WIDTH
+
+    def __init__(
+        self,
+        model: TwoInputModel,
+        initial_force_n: float = 1.2,
+        max_force_n: float = 20.0,
+        approach_m_s: float = 0.002,
+        refractory_s: float = 0.03,
+        max_step_m: float = 0.002,
+        sample_s: float = 1e-3,
+        slip_channel: str = "slip",
+        width_channel: str = "jaw_width",
+        detector: SlipDetector | None = None,
+    ) -> None:
+        if not 0 < initial_force_n < max_force_n:
+            raise InvalidValueError(
+                "initial_force_n", initial_force_n, f"in (0, max_force_n={max_force_n:g}) N"
+            )
+        self.model = model
+        self.initial_force_n = initial_force_n
+        self.max_force_n = max_force_n
+        self.approach_m_s = approach_m_s
+        self.refractory_s = refractory_s
+        self.max_step_m = max_step_m
+        self.period_s = sample_s
+        self.slip_channel = slip_channel
+        self.width_channel = width_channel
+        self.detector = detector or SlipDetector(sample_s=sample_s)
+        self._reset_state(math.nan)
+
+    def _reset_state(self, width_m: float) -> None:
+        self.width_m = width_m
+        self.seeking = True
+        self.last_step_s = -math.inf
+        self.steps = 0
+        self.last_delta_mm = 0.0
+        self.fault = SensorHealth.OK
+        self.detection = Detection(0.0, Trend.CONSTANT, False, SensorHealth.OK)
+
+    def reset(self, obs: Observation) -> GripCommand:
+        """Start from the measured width, closing towards the contact force."""
+        self.detector.reset()
+        self._reset_state(obs.readings[self.width_channel])
+        return self.update(obs)
+
+    def update(self, obs: Observation) -> GripCommand:
+        """One tick: detect, then hold, close to contact, or step on slip."""
+        force = obs.grip_force_n
+        detection = self.detector.update(obs.readings[self.slip_channel], force)
+        self.detection = detection
+        if detection.health is not SensorHealth.OK:
+            self.fault = detection.health  # hold the last safe command from here on
+        elif self.seeking:
+            if force < self.initial_force_n:
+                self.width_m -= self.approach_m_s * self.period_s
+            else:
+                self.seeking = False
+        elif detection.slip and obs.t_s - self.last_step_s >= self.refractory_s:
+            self._step(obs.t_s, force, abs(detection.detail))
+        if force >= self.max_force_n:  # never press past the object's limit, sensor fault or not
+            self.width_m += self.approach_m_s * self.period_s
+        return GripCommand(DriveMode.WIDTH, self.width_m)
+
+    def _step(self, t_s: float, force_n: float, detail_v: float) -> None:
+        delta_mm = self.model.predict(force_n, detail_v)
+        if not math.isfinite(delta_mm):
+            return
+        step_m = min(max(delta_mm * 1e-3, -self.max_step_m), self.max_step_m)
+        if step_m > 0 and force_n >= 0.95 * self.max_force_n:
+            return
+        self.width_m -= step_m
+        self.last_step_s = t_s
+        self.last_delta_mm = delta_mm
+        self.steps += 1
+
+    def status(self) -> dict[str, float]:
+        """Detector and controller state for the trace (``ctrl.*`` columns)."""
+        d = self.detection
+        return {
+            "detail_v": d.detail,
+            "trend": float(d.trend),
+            "slip": float(d.slip),
+            "health": float(_HEALTH_CODES[d.health]),
+            "delta_d_mm": self.last_delta_mm,
+            "steps": float(self.steps),
+        }
+
+    def describe(self) -> dict[str, object]:
+        """Parameters for the trace metadata."""
+        return {
+            "name": self.name,
+            "initial_force_n": self.initial_force_n,
+            "max_force_n": self.max_force_n,
+            "refractory_s": self.refractory_s,
+            "threshold_v": self.detector.threshold_v,
+            "model": type(self.model).__name__,
+            "health_codes": {str(h): i for h, i in _HEALTH_CODES.items()},
+            "fault": str(self.fault),
+        }

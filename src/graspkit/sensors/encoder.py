@@ -1,0 +1,45 @@
+"""The gripper's own jaw position feedback (an incremental encoder on the drive)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["JawEncoder"]
+
+
+@dataclass(frozen=True)
+class JawEncoder:
+    """Jaw separation from the drive's encoder, quantized to its resolution.
+
+    Attributes:
+        name: Channel name.
+        max_opening_m: Separation when fully open in [m].
+        resolution_m: One count in [m].
+        rate_hz: Sample rate in [Hz].
+    """
+
+    name: str = "jaw_width"
+    max_opening_m: float = 0.1
+    resolution_m: float = 1e-5  # assumed: 0.01 mm
+    rate_hz: float = 1000.0
+    unit: str = "m"
+
+    @property
+    def truth_columns(self) -> tuple[str, ...]:
+        """Both jaws' travel from fully open."""
+        return ("jaw_closure_m",)
+
+    def reset(self, facts: Mapping[str, object]) -> None:
+        """Stateless."""
+
+    def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[int, float]:
+        """Counts and jaw separation in [m]."""
+        counts = round((self.max_opening_m - float(truth[0])) / self.resolution_m)
+        return counts, counts * self.resolution_m
+
+    def describe(self) -> dict[str, object]:
+        """Parameters for the trace metadata."""
+        return {"kind": "jaw encoder", "rate_hz": self.rate_hz, "resolution_m": self.resolution_m}

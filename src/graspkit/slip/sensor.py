@@ -1,0 +1,235 @@
+"""Seed 003's slip sensor: an FSR-406 under a ridged rubber skin, simulated from the contact.
+
+The output voltage is the FSR's static response to an *effective* force, the pad's normal
+force plus three transients that all come from the simulated contact state:
+
+* partial slip: as the tangential/normal ratio q = |F_t| / (mu N) rises, the slipping
+  annulus of the contact grows (Cattaneo-Mindlin, ``slipped_fraction``); every newly
+  slipping region releases micro stick-slip events, so slip is seen before the object
+  visibly moves (seed 003, sec. 2.2, Fig. 2);
+* gross sliding: each skin ridge the object slides past snaps once (ridge spacing and
+  sliding speed set the event rate);
+* load changes: the film's conduction paths form and break in steps (seed 003, sec. 2.2:
+  carbon particles redistribute), so loading and unloading move the output in one-signed
+  jumps (Fig. 5: negative detail coefficients for loading, positive for unloading).
+
+Stick-slip events ring the skin-foam layer (a damped resonance), so slip gives detail
+coefficients of both signs (Fig. 4). Then the divider of seed 003 eq. 1 and a 12-bit ADC.
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field
+from enum import StrEnum
+
+import numpy as np
+
+from graspkit.errors import InvalidValueError
+from graspkit.sensors.adc import Adc
+from graspkit.sensors.circuits import VoltageDivider
+from graspkit.sensors.transducers import FsrPowerLaw
+from graspkit.slip.mindlin import slip_ratio, slipped_fraction
+from graspkit.slip.surfaces import SURFACES
+
+__all__ = ["FaultKind", "SensorFault", "SkinModel", "SlipSensor", "slip_truth_columns"]
+
+# FSR-406 behind the transmitter of seed 003 eq. 1: V_o = V / (1 + R_F / R_M).
+SEED003_DIVIDER = VoltageDivider(v_in_v=5.0, r_fixed_ohm=21e3)  # seed 003, sec. 2.1: 5 V, 21 kohm
+# assumed: FSR-406 about 25 kohm at 1 N, R ~ 1/F (Interlink 400-series), turn-on near 15 g.
+FSR406 = FsrPowerLaw(a_kohm=2550.0, b=-1.0, activation_g=15.0)
+# seed 003, sec. 2.2: PCI-1710 card (12 bits); 0-5 V range and 2 mV noise assumed.
+PCI1710 = Adc(bits=12, vref_v=5.0, noise_v=2e-3)
+
+
+@dataclass(frozen=True)
+class SkinModel:
+    """The ridged rubber skin and foam over the FSR (seed 003, sec. 2.1; values assumed).
+
+    Attributes:
+        ridge_spacing_m: Pitch of the reticulate ridges in [m].
+        resonance_hz: Ringing frequency of the skin-foam layer in [Hz].
+        decay_s: Decay time of that ringing in [s].
+        micro_slip_sites: Stick-slip sites released as the annulus grows from stick to
+            gross slip.
+        event_gain: Stick-slip event force over the limiting friction force mu N; the one
+            constant fitted to the paper: mean |peak| of the 2 N wood pull (Table 1).
+        speed_ref_m_s: Sliding speed at which a ridge event has ``event_gain``, in [m/s].
+        speed_exponent: Growth of ridge events with sliding speed.
+        percolation_n: Mean normal-load change per conduction jump of the film, in [N].
+        memory_s: Time for the contact to re-stick after the tangential load falls, in [s].
+        sliding_m_s: Relative speed above which the contact counts as sliding, in [m/s].
+    """
+
+    ridge_spacing_m: float = 1.0e-3
+    resonance_hz: float = 180.0
+    decay_s: float = 0.004
+    micro_slip_sites: float = 40.0
+    event_gain: float = 0.27
+    speed_ref_m_s: float = 0.015
+    speed_exponent: float = 0.5
+    percolation_n: float = 0.25
+    memory_s: float = 0.5
+    sliding_m_s: float = 1e-4
+
+    def __post_init__(self) -> None:
+        for name, value in asdict(self).items():
+            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+                raise InvalidValueError(f"skin.{name}", value, "a positive number")
+
+
+class FaultKind(StrEnum):
+    """Ways a slip-sensor channel fails."""
+
+    NAN = "nan"  # broken acquisition: not-a-number readings
+    SATURATED = "saturated"  # shorted film or lost reference: full-scale counts
+    FROZEN = "frozen"  # stalled driver: the last value repeats
+
+
+@dataclass(frozen=True)
+class SensorFault:
+    """A fault injected from ``start_s`` on (for reliability tests and experiments)."""
+
+    kind: FaultKind
+    start_s: float
+
+
+def slip_truth_columns(side: str) -> tuple[str, ...]:
+    """Truth the slip sensor on pad ``side`` reads: normal force, tangential force (world x, z;
+    the wrist turns about y, so its norm equals the in-pad-plane one), object velocity and
+    angular velocity in the gripper frame."""
+    return (
+        f"pad_{side}_force_n",
+        f"pad_{side}_contact_force_x",
+        f"pad_{side}_contact_force_z",
+        "object_vel_in_palm_x",
+        "object_vel_in_palm_z",
+        "object_angvel_in_palm_x",
+        "object_angvel_in_palm_z",
+    )
+
+
+@dataclass
+class SlipSensor:
+    """The slip sensor on one pad, sampled at ``rate_hz``; its value is the output in [V].
+
+    Args:
+        name: Channel name.
+        side: Pad it sits on, ``"l"`` or ``"r"``.
+        rate_hz: Sample rate in [Hz] (the detector runs at this rate).
+        skin: Skin and stick-slip parameters.
+        fault: Optional injected fault.
+    """
+
+    name: str = "slip"
+    side: str = "l"
+    rate_hz: float = 1000.0  # assumed: a 1 kHz acquisition loop
+    skin: SkinModel = field(default_factory=SkinModel)
+    fault: SensorFault | None = None
+    fsr: FsrPowerLaw = FSR406
+    divider: VoltageDivider = SEED003_DIVIDER
+    adc: Adc = PCI1710
+    unit: str = "V"
+
+    def __post_init__(self) -> None:
+        if self.side not in ("l", "r"):
+            raise InvalidValueError("slip sensor side", self.side, "'l' or 'r'")
+        self._truth = slip_truth_columns(self.side)
+        self.reset({"friction": 0.5, "surface": "wood", "object_half_width_m": 0.0})
+
+    @property
+    def truth_columns(self) -> tuple[str, ...]:
+        """Truth it reads (see ``slip_truth_columns``)."""
+        return self._truth
+
+    def reset(self, facts: Mapping[str, object]) -> None:
+        """Take the pad-object friction, the surface and the object's half width."""
+        friction, half_width = facts.get("friction", 0.5), facts.get("object_half_width_m", 0.0)
+        surface = SURFACES.get(str(facts.get("surface", "")))
+        self._mu = float(friction) if isinstance(friction, int | float) else 0.5
+        self._lever = float(half_width) if isinstance(half_width, int | float) else 0.0
+        self._kappa = surface.stick_slip if surface is not None else 1.0
+        self._dt = 1.0 / self.rate_hz
+        skin = self.skin
+        self._ring = cmath.exp(
+            complex(-self._dt / skin.decay_s, 2 * math.pi * skin.resonance_hz * self._dt)
+        )
+        self._ringing = 0j
+        self._film_n = 0.0
+        self._jump_n = skin.percolation_n
+        self._slipped_peak = 0.0
+        self._slid_m = 0.0
+        self._t = 0.0
+        self._last: tuple[int, float] = (0, 0.0)
+
+    def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[int, float]:
+        """Counts and output voltage in [V] for the current contact state."""
+        skin, dt = self.skin, self._dt
+        normal = float(truth[0])
+        tangential = math.hypot(float(truth[1]), float(truth[2]))
+        lever = self._lever  # contact point on this pad's side of the object
+        vx = float(truth[3]) + lever * float(truth[6])
+        vz = float(truth[4]) - lever * float(truth[5])
+        speed = math.hypot(vx, vz)
+        limit = self._mu * normal if normal > 0.0 else 0.0
+        base = skin.event_gain * self._kappa * limit
+        self._ringing *= self._ring
+        if base > 0.0:
+            slipped = slipped_fraction(slip_ratio(tangential, normal, self._mu))
+            grown = slipped - self._slipped_peak
+            if grown > 0.0:
+                self._slipped_peak = slipped
+                for _ in range(int(rng.poisson(skin.micro_slip_sites * grown))):
+                    self._ringing += base * slipped * _kick(rng)
+            else:  # re-sticking while the tangential load eases
+                self._slipped_peak += grown * dt / skin.memory_s
+            if speed > skin.sliding_m_s:
+                self._slid_m += speed * dt
+                passed = int(self._slid_m / skin.ridge_spacing_m)
+                self._slid_m -= passed * skin.ridge_spacing_m
+                scale = base * (speed / skin.speed_ref_m_s) ** skin.speed_exponent
+                for _ in range(passed):
+                    self._ringing += scale * _kick(rng)
+        if abs(normal - self._film_n) > self._jump_n:  # a conduction jump of the film
+            self._film_n = normal
+            self._jump_n = float(rng.exponential(skin.percolation_n))
+        effective = self._film_n + self._ringing.real
+        volts = self.divider.output_v(self.fsr.resistance_ohm(effective))
+        reading = self._faulted(self.adc.counts(volts, rng))
+        self._t += dt
+        return reading
+
+    def _faulted(self, counts: int) -> tuple[int, float]:
+        fault = self.fault
+        if fault is not None and self._t >= fault.start_s:
+            if fault.kind is FaultKind.NAN:
+                return 0, math.nan
+            if fault.kind is FaultKind.SATURATED:
+                counts = self.adc.levels - 1
+            else:
+                return self._last
+        self._last = (counts, self.adc.volts(counts))
+        return self._last
+
+    def describe(self) -> dict[str, object]:
+        """Parameters for the trace metadata."""
+        return {
+            "kind": "slip sensor (seed 003)",
+            "truth": list(self._truth),
+            "rate_hz": self.rate_hz,
+            "skin": asdict(self.skin),
+            "fsr": asdict(self.fsr),
+            "divider": asdict(self.divider),
+            "adc": {"bits": self.adc.bits, "vref_v": self.adc.vref_v, "noise_v": self.adc.noise_v},
+            "fault": None
+            if self.fault is None
+            else {"kind": str(self.fault.kind), "start_s": self.fault.start_s},
+        }
+
+
+def _kick(rng: np.random.Generator) -> float:
+    """A stick-slip release: exponential magnitude (mean 1), either sign."""
+    magnitude = float(rng.exponential())
+    return magnitude if rng.random() < 0.5 else -magnitude
