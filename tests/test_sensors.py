@@ -108,7 +108,8 @@ def test_rig_fsr_units_differ_but_read_alike():
     )
     assert left.chain.transducer != right.chain.transducer
     noise = np.random.default_rng(1)
-    assert left.sample(3.0, noise)[1] == pytest.approx(right.sample(3.0, noise)[1], rel=0.03)
+    three = np.array([3.0])
+    assert left.sample(three, noise)[1] == pytest.approx(right.sample(three, noise)[1], rel=0.03)
 
 
 def test_fsr_is_blind_below_activation():
