@@ -18,6 +18,7 @@ from rich.table import Table
 from graspkit import api
 from graspkit.catalog import load_catalog
 from graspkit.errors import GraspkitError
+from graspkit.experiments.slip_anfis.training import TRAINING_OBJECTS
 from graspkit.report.folder import write_episode
 from graspkit.rigs import RIGS
 from graspkit.trace.format import jsonable
@@ -225,6 +226,104 @@ def min_force_command(
     for key, value in summary.items():
         table.add_row(key, _fmt(value))
     out_console.print(table)
+
+
+@app.command("reproduce")
+@_guard
+def reproduce_command(
+    experiment: Annotated[
+        str, typer.Argument(metavar="RIG", help="Experiment (see the list below).")
+    ],
+    seeds: Annotated[int, typer.Option("--seeds", min=1, help="Seeds per condition.")] = 5,
+    out: Annotated[Path, typer.Option("--out", help="Folder for figures and data.")] = Path(
+        "runs/reproduce"
+    ),
+    as_json: JsonOpt = False,
+) -> None:
+    """Regenerate a seed paper's experiments, each beside the paper's values."""
+    from rich.progress import Progress
+
+    from graspkit.experiments import EXPERIMENTS
+
+    entry = EXPERIMENTS[experiment]
+    with Progress(console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task(entry.description, total=entry.work_units(seeds))
+
+        def tick(what: str, n: int) -> None:
+            bar.update(task, advance=n, description=f"{experiment}: {what}")
+
+        report = entry.run(seeds, tick)
+    paths = entry.write(report, out / experiment)
+    if as_json:
+        _print_json(entry.to_dict(report))
+        return
+    for text in entry.tables(report):
+        table = Table(title=text.title)
+        for header in text.headers:
+            table.add_column(header)
+        for row in text.rows:
+            table.add_row(*row)
+        out_console.print(table)
+    out_console.print(f"figures and data in {out / experiment}/ ({len(paths)} files)")
+
+
+@app.command("train-anfis")
+@_guard
+def train_anfis_command(
+    out: Annotated[Path, typer.Option("--out", help="Model file to write.")] = Path(
+        "runs/anfis.json"
+    ),
+    seeds: Annotated[int, typer.Option("--seeds", min=1, help="Trials per object.")] = 5,
+    objects: Annotated[
+        str, typer.Option("--objects", help="Comma-separated catalog objects.")
+    ] = ",".join(TRAINING_OBJECTS),
+    radius: Annotated[float, typer.Option("--radius", help="Subtractive-clustering radius.")] = 0.8,
+    as_json: JsonOpt = False,
+) -> None:
+    """Train the slip-anfis rig's ANFIS on successful simulated grasps (seed 003, sec. 2.4)."""
+    from rich.progress import Progress
+
+    from graspkit.control.anfis import save_model, seed003_model
+    from graspkit.experiments.slip_anfis.training import collect_training_set, train_anfis
+
+    names = [n.strip() for n in objects.split(",") if n.strip()]
+    catalog = load_catalog()
+    for name in names:
+        catalog[name]  # unknown names fail before any simulation
+    with Progress(console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task("hand-release trials", total=len(names) * seeds)
+        data = collect_training_set(
+            names, seeds, lambda what, n: bar.update(task, advance=n, description=what)
+        )
+    if data.outputs.size < 4:
+        raise GraspkitError(
+            f"only {data.outputs.size} slip steps from {data.successful} successful trials; "
+            "run more --seeds or objects"
+        )
+    model, history = train_anfis(data, radius)
+    save_model(model, out)
+    preset = seed003_model().predict_batch(data.inputs)
+    summary = {
+        "model": str(out),
+        "samples": int(data.outputs.size),
+        "trials": data.trials,
+        "successful_trials": data.successful,
+        "rules": model.n_rules,
+        "train_rmse_mm": float(history.train_rmse[history.best_epoch]),
+        "preset_rmse_mm": float(np.sqrt(np.mean((preset - data.outputs) ** 2))),
+    }
+    if as_json:
+        _print_json(summary)
+        return
+    table = Table(title="ANFIS trained on successful simulated grasps")
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    for key, value in summary.items():
+        table.add_row(key, _fmt(value))
+    out_console.print(table)
+    out_console.print(
+        f"use it with: graspkit grasp tomato --rig slip-anfis --set controller.model={out}"
+    )
 
 
 def _fmt(value: object) -> str:

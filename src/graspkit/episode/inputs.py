@@ -10,7 +10,7 @@ import numpy as np
 from graspkit.errors import InvalidValueError
 from graspkit.world.backend import MujocoWorld
 
-__all__ = ["AddedMass", "StringPull"]
+__all__ = ["AddedMass", "HandAway", "StringPull"]
 
 
 @dataclass
@@ -129,3 +129,62 @@ class AddedMass:
             "mass_kg": self.mass_kg,
             "phase": self.phase,
         }
+
+
+@dataclass
+class HandAway:
+    """The supporting hand goes away (seed 003, sec. 3.2: "the tomato was placed between two
+    fingers of end-effector by hand firstly ... till we moved the hand away").
+
+    It lowers gently by ``drop_m`` over ``duration_s`` (the object's weight passes to the
+    fingers), then clears away fast by ``clear_m`` so nothing supports the object any more.
+
+    Attributes:
+        start_s: When the hand starts moving, in [s] from the start of ``phase``.
+        drop_m: Gentle lowering in [m].
+        duration_s: Time of the gentle lowering in [s].
+        clear_m: Further fast drop in [m], over ``0.2 * duration_s``.
+        phase: Phase whose start ``start_s`` counts from.
+    """
+
+    start_s: float = 0.0
+    drop_m: float = 0.012
+    duration_s: float = 0.5
+    clear_m: float = 0.05
+    phase: str = "hold"
+    name: str = "hand-away"
+    _actuator: int = field(default=-1, init=False, repr=False)
+    _phase_start: float = field(default=math.nan, init=False, repr=False)
+
+    def reset(self, world: MujocoWorld) -> None:
+        """Find the hand."""
+        self._actuator = world.model.actuator("hand").id
+        self._phase_start = math.nan
+
+    def apply(self, world: MujocoWorld, t_s: float, phase: str) -> None:
+        """Lower the hand smoothly once the phase has run ``start_s``, then clear it."""
+        if phase != self.phase:
+            return
+        if math.isnan(self._phase_start):
+            self._phase_start = t_s
+        t = t_s - self._phase_start - self.start_s
+        lowered = _smooth(t / self.duration_s) * self.drop_m
+        cleared = _smooth((t - self.duration_s) / (0.2 * self.duration_s)) * self.clear_m
+        world.data.ctrl[self._actuator] = -(lowered + cleared)
+
+    def describe(self) -> dict[str, object]:
+        """Parameters for the trace metadata."""
+        return {
+            "name": self.name,
+            "start_s": self.start_s,
+            "drop_m": self.drop_m,
+            "duration_s": self.duration_s,
+            "clear_m": self.clear_m,
+            "phase": self.phase,
+        }
+
+
+def _smooth(s: float) -> float:
+    """Cosine ramp from 0 to 1 over s in [0, 1]."""
+    s = min(max(s, 0.0), 1.0)
+    return 0.5 * (1.0 - math.cos(math.pi * s))

@@ -104,14 +104,21 @@ def run_episode(setup: EpisodeSetup) -> EpisodeResult:
         np.random.default_rng(s) for s in np.random.SeedSequence(setup.seed).spawn(3)
     )
     gripper = rig.gripper
-    grasp_z = max(obj.half_height_m, gripper.pad_half_size_m[2] + config.grasp_clearance_m)
+    support = setup.pose.support_z_m
+    grasp_z = max(
+        support + obj.half_height_m, gripper.pad_half_size_m[2] + config.grasp_clearance_m
+    )
     estimate = np.array(
         [setup.pose.x_m, setup.pose.y_m]
     ) + config.perception_noise_m * perception_rng.standard_normal(2)
     start = (
         float(estimate[0]),
         float(estimate[1]),
-        2 * obj.half_height_m + gripper.pad_half_size_m[2] + 0.03 + gripper.wrist_to_pad_m,
+        support
+        + 2 * obj.half_height_m
+        + gripper.pad_half_size_m[2]
+        + 0.03
+        + gripper.wrist_to_pad_m,
     )
     scene = dataclasses.replace(setup.scene or rig.scene, timestep_s=config.timestep_s)
     xml = build_scene_xml(gripper, obj, scene, setup.pose, start)

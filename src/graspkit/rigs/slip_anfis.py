@@ -6,7 +6,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from graspkit.control.anfis import seed003_model
+from graspkit.control.anfis import load_model, seed003_model
 from graspkit.control.base import Controller
 from graspkit.control.pid import PidGains
 from graspkit.control.slip_anfis import SlipAnfisController
@@ -26,7 +26,7 @@ __all__ = ["SLIP_ANFIS", "SLIP_GRIPPER"]
 SLIP_GRIPPER = ParallelGripperSpec(
     max_opening_m=0.100,  # assumed: opens past the largest fruit of the catalog
     pad_half_size_m=(0.019, 0.002, 0.019),  # FSR-406 active area, 38 mm square
-    pad_stiffness_n_per_m=3000.0,  # assumed: ridged rubber skin over foam rubber (sec. 2.1)
+    pad_stiffness_n_per_m=1500.0,  # assumed: ridged rubber skin over foam rubber (sec. 2.1)
     contact_patch_radius_m=0.008,  # assumed
     drive=JawDriveSpec(max_force_n=20.0, close_speed_m_s=0.015),  # assumed
 )
@@ -44,12 +44,13 @@ def _sensors(rng: np.random.Generator) -> list[Sensor]:
 
 
 def _anfis(force_n: float, options: Mapping[str, str], max_force_n: float) -> Controller:
-    only_options(options, {"refractory_s"}, "anfis")
+    """Options: ``refractory_s``, and ``model`` (a JSON file from ``graspkit train-anfis``;
+    default: the paper's four trained rules)."""
+    only_options(options, {"refractory_s", "model"}, "anfis")
     refractory = float_option(options, "refractory_s", 0.03, "anfis")
+    model = load_model(options["model"]) if "model" in options else seed003_model()
     cap = 0.9 * max_force_n  # assumed: 10 % margin below the object's limit
-    return SlipAnfisController(
-        seed003_model(), force_n, cap, refractory_s=refractory, sample_s=1 / SAMPLE_HZ
-    )
+    return SlipAnfisController(model, force_n, cap, refractory_s=refractory, sample_s=1 / SAMPLE_HZ)
 
 
 # assumed: seed 001's gains scaled by the pad stiffness ratio 600/3000, keeping its loop gain
@@ -68,7 +69,10 @@ SLIP_ANFIS = Rig(
     default_force_n=1.2,  # seed 003, sec. 3.2: contact force before slip control
     controller_forces={"pid": 3.0, "open-loop": 3.0},  # assumed: held forces, as rig parallel
     config=EpisodeConfig(timestep_s=0.001),  # physics at the 1 kHz sensing rate
-    # assumed: a softer pad contact. With 0.004 s, MuJoCo's soft contact lifted off every few
-    # ms while the block slid (sliding opens the contact at about mu times the sliding speed).
+    # assumed: a softer pad contact than rig parallel's. MuJoCo's soft contacts drift apart
+    # while sliding (they open at a rate that grows with sliding speed), stiff ones drop out
+    # for a step: every few ms at 0.004 s, every ~0.4 s at 0.01 s for the 15 mm/s pulled
+    # block (after visible slip only). At 0.02 s they do not drop out but a sliding sphere
+    # loses more normal force and none of the fruit trials is caught. Measured, not fitted.
     scene=SceneOptions(contact_timeconst_s=0.01),
 )

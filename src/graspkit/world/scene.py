@@ -40,6 +40,8 @@ class SceneOptions:
         contact_timeconst_s: Pad-contact solref time constant in [s] (at least 2 steps).
         object_gravcomp: Fraction of the object's weight cancelled (1: it floats, for
             experiments that load the grip from outside, like a pulled block on a slide).
+        hand: Put a hand (a palm-sized plate on a vertical slide, actuator ``hand``) under
+            the object at ``ObjectPose.support_z_m``; it can be taken away (seed 003, sec. 3.2).
     """
 
     timestep_s: float = 0.002
@@ -48,6 +50,7 @@ class SceneOptions:
     table_friction: float = 0.5  # assumed
     contact_timeconst_s: float = 0.004  # assumed: two physics steps
     object_gravcomp: float = 0.0
+    hand: bool = False
 
     def __post_init__(self) -> None:
         if not 1e-4 <= self.timestep_s <= 0.005:
@@ -60,11 +63,13 @@ class SceneOptions:
 
 @dataclass(frozen=True)
 class ObjectPose:
-    """Where the object rests: centre x, y on the table in [m] and yaw about z in [rad]."""
+    """Where the object rests: centre x, y in [m], yaw about z in [rad], and the height of
+    what it rests on in [m] (0: the table; above 0: a supporting hand, see ``SceneOptions``)."""
 
     x_m: float = 0.0
     y_m: float = 0.0
     yaw_rad: float = 0.0
+    support_z_m: float = 0.0
 
 
 def build_scene_xml(
@@ -169,7 +174,9 @@ def build_scene_xml(
     )
     _add_mount(world, gripper, obj, chain, options, mount_start_m)
     _add_object(world, obj, pose, options.object_gravcomp)
-    _add_transmission(root, gripper)
+    if options.hand:
+        _add_hand(world, pose)
+    _add_transmission(root, gripper, options.hand)
     _add_sensors(root)
     return ET.tostring(root, encoding="unicode")
 
@@ -327,7 +334,7 @@ def _add_object(world: ET.Element, obj: ObjectSpec, pose: ObjectPose, gravcomp: 
         world,
         "body",
         name="object",
-        pos=_v((pose.x_m, pose.y_m, obj.half_height_m)),
+        pos=_v((pose.x_m, pose.y_m, pose.support_z_m + obj.half_height_m)),
         quat=_v((math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw))),
         gravcomp=_f(gravcomp),
     )
@@ -343,7 +350,23 @@ def _add_object(world: ET.Element, obj: ObjectSpec, pose: ObjectPose, gravcomp: 
     )
 
 
-def _add_transmission(root: ET.Element, gripper: ParallelGripperSpec) -> None:
+def _add_hand(world: ET.Element, pose: ObjectPose) -> None:
+    top = pose.support_z_m
+    hand = ET.SubElement(world, "body", name="hand", pos=_v((pose.x_m, pose.y_m, top - 0.005)))
+    ET.SubElement(hand, "joint", name="hand_z", type="slide", axis="0 0 1", armature="1")
+    ET.SubElement(
+        hand,
+        "geom",
+        name="hand",
+        type="box",
+        size="0.03 0.015 0.005",
+        mass="0.3",
+        rgba="0.9 0.75 0.65 1",
+        friction="1 0.005 0.0001",
+    )
+
+
+def _add_transmission(root: ET.Element, gripper: ParallelGripperSpec, hand: bool) -> None:
     tendon = ET.SubElement(root, "tendon")
     closure = ET.SubElement(tendon, "fixed", name="closure")
     ET.SubElement(closure, "joint", joint="jaw_l", coef="1")
@@ -358,6 +381,8 @@ def _add_transmission(root: ET.Element, gripper: ParallelGripperSpec) -> None:
     )
     for joint, (kp, _) in MOUNT_SERVO.items():
         ET.SubElement(actuators, "position", name=joint, joint=joint, kp=_f(kp))
+    if hand:
+        ET.SubElement(actuators, "position", name="hand", joint="hand_z", kp="5000", kv="100")
 
 
 # Mount joint -> (servo stiffness, explicit damping) in SI units (N/m, N s/m or N m/rad,

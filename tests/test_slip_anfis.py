@@ -1,0 +1,178 @@
+"""Seed 003 as a system: the pulled block, grip control, sensor faults, the CLI."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from graspkit.cli import app
+from graspkit.control.slip_anfis import SlipAnfisController
+from graspkit.episode.routine import PHASE_CODES, Phase
+from graspkit.experiments.slip_anfis import trials
+from graspkit.experiments.slip_anfis.pull import pull_block
+from graspkit.rigs import RIGS
+from graspkit.slip import FaultKind, SensorFault, SensorHealth, SlipSensor
+from graspkit.slip.detector import SlipDetector
+
+RIG = RIGS["slip-anfis"]
+
+
+@pytest.fixture(scope="module")
+def pull():
+    return pull_block(2.0, 0.015, "wood", seed=0)
+
+
+def test_slip_is_detected_before_the_block_moves(pull):
+    """Seed 003, sec. 2.2-2.3: the detail coefficients pass the threshold in the static
+    friction stage, before visible slip (0.5 mm of travel)."""
+    assert math.isfinite(pull.visible_slip_s)
+    assert pull.first_detection_s < pull.visible_slip_s - 0.05
+    assert abs(pull.peak_detail_v) > 0.13
+
+
+def test_squeezing_alone_is_not_taken_for_slip(pull):
+    """While the fingers close on the block the force rises; the trend rules reject the
+    negative coefficients that loading produces."""
+    r, d = pull.episode, pull.detections
+    squeeze = np.flatnonzero(r.phase == PHASE_CODES[Phase.SQUEEZE])
+    during = (d.time_s >= r.time_s[squeeze[0]]) & (d.time_s <= r.time_s[squeeze[-1]])
+    assert np.sum(d.slip[during]) <= 1
+    assert np.sum(np.abs(d.detail_v[during]) > 0.13) >= np.sum(d.slip[during])
+
+
+def test_anfis_catches_what_the_open_loop_drops():
+    """Same tomato, same 1.2 N start, the hand taken away: the open loop drops it every time;
+    the ANFIS controller, stepping on detected slip, holds it in at least one of three."""
+    fixed = dataclasses.replace(RIG, controller_forces={"open-loop": 1.2})
+    held_open = held_anfis = 0
+    for seed in range(3):
+        open_loop = trials.fruit_trial(
+            "tomato", seed, 2.0, hold_s=4.0, rig=fixed, controller="open-loop"
+        )
+        anfis = trials.fruit_trial("tomato", seed, 2.0, hold_s=4.0)
+        held_open += not open_loop.dropped
+        held_anfis += not anfis.dropped
+        assert anfis.steps >= 1 and open_loop.steps == 0
+    assert held_open == 0
+    assert held_anfis >= 1
+
+
+@pytest.mark.parametrize("kind", list(FaultKind))
+def test_sensor_fault_holds_the_last_safe_command(kind):
+    """A NaN, saturated or frozen slip sensor is flagged; from then on the width command
+    stays put and the grip never passes the object's limit."""
+    fault = SensorFault(kind, start_s=3.4)
+
+    def sensors(rng):  # type: ignore[no-untyped-def]
+        built = RIG.make_sensors(rng)
+        return [SlipSensor("slip", "l", 1000.0, fault=fault), *built[1:]]
+
+    rig = dataclasses.replace(RIG, make_sensors=sensors)
+    trial = trials.fruit_trial("tomato", 0, 2.0, hold_s=3.0, rig=rig)
+    r = trial.episode
+    health = r.status["health"]
+    faulted = np.flatnonzero(health > 0)
+    assert faulted.size and r.time_s[faulted[0]] >= fault.start_s
+    codes = list(SensorHealth)
+    assert codes[int(health[-1])] is not SensorHealth.OK
+    controlled = faulted[r.phase[faulted] != PHASE_CODES[Phase.RELEASE]]
+    assert np.ptp(r.cmd_value[controlled]) < 1e-9  # the width command is frozen
+    assert r.truth_column("pad_l_force_n").max() < trials.load_catalog()["tomato"].damage_force_n
+
+
+def test_force_limit_is_never_passed_by_the_controller():
+    """Slip detections at a high force do not push past the cap (90 % of the limit)."""
+    controller = SlipAnfisController(_AlwaysClose(), 1.2, max_force_n=3.0, detector=_AlwaysSlip())
+    from graspkit.control.base import Observation
+
+    width = 0.05
+    for i in range(2000):
+        force = min(10.0, 1.2 + 400.0 * (0.05 - width))
+        obs = Observation(i * 1e-3, "hold", {"slip": 1.0, "jaw_width": width}, force)
+        cmd = controller.reset(obs) if i == 0 else controller.update(obs)
+        width = cmd.value
+        assert force < 3.0 + 0.5
+    assert controller.steps > 0
+
+
+class _AlwaysClose:
+    def predict(self, *inputs: float) -> float:
+        return 1.0  # mm
+
+
+class _AlwaysSlip(SlipDetector):
+    def update(self, slip_v: float, force_n: float):  # type: ignore[no-untyped-def]
+        from graspkit.slip.detector import Detection
+        from graspkit.slip.trend import Trend
+
+        return Detection(0.5, Trend.CONSTANT, True, SensorHealth.OK, fresh=True)
+
+
+def test_grasp_with_the_anfis_rig_on_the_cli(tmp_path):
+    result = CliRunner().invoke(
+        app,
+        [
+            "grasp",
+            "tomato",
+            "--rig",
+            "slip-anfis",
+            "--controller",
+            "anfis",
+            "--json",
+            "--no-snapshot",
+            "--out",
+            str(tmp_path),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    for key in ("success", "stable", "slip_mm", "peak_force_n", "damaged"):
+        assert key in data
+    from graspkit.trace import read_trace
+
+    trace = read_trace(data["folder"])
+    for column in ("slip.value", "force_r.value", "ctrl.detail_v", "ctrl.slip", "ctrl.health"):
+        assert column in trace.table.column_names
+
+
+def test_reproduce_json_keys(tmp_path):
+    result = CliRunner().invoke(
+        app, ["reproduce", "slip-anfis", "--seeds", "1", "--json", "--out", str(tmp_path)]
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert {"pull", "tables", "trials", "summary", "paper"} <= set(data)
+    for trial in data["trials"]:
+        for key in (
+            "object",
+            "dropped",
+            "f_min_n",
+            "f_max_n",
+            "detections",
+            "slip_mm",
+            "first_detection_s",
+            "travel_mark_s",
+        ):
+            assert key in trial
+    assert (tmp_path / "slip-anfis" / "stft_15mm_s.png").exists()
+    assert len(data["tables"]["normal_force"]) == 4
+
+
+def test_training_labels_are_the_width_the_grasp_needed():
+    """Hindsight outputs of a successful trial: the width still to close at each step, so
+    they shrink step by step and the controller's own increments add up to them."""
+    from graspkit.experiments.slip_anfis.training import steps_of
+
+    successes = [
+        t for t in (trials.fruit_trial("tomato", s, 2.0, hold_s=3.0) for s in range(3)) if t.success
+    ]
+    assert successes
+    inputs, outputs = steps_of(successes[0])
+    assert inputs.shape == (outputs.size, 2) and outputs.size >= 1
+    assert np.all(np.diff(outputs) < 0) and outputs[-1] > 0
+    assert np.all(inputs[:, 1] > 0.13)  # each step was taken on a coefficient past threshold
