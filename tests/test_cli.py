@@ -126,3 +126,66 @@ def test_malformed_catalog_file(tmp_path: Path):
 def test_object_too_wide_for_the_gripper(tmp_path: Path):
     result = run("grasp", "tomato", "--set", "size_m=0.05", "--out", str(tmp_path / "runs"))
     assert result.exit_code == 2 and "grasp width" in result.stderr
+
+
+def test_soft_skin_is_listed_as_a_rig():
+    rigs = {r["name"]: r for r in json.loads(run("rigs", "--json").stdout)}
+    assert rigs["soft-skin"]["source"] == "seed 004"
+    assert len(rigs["soft-skin"]["channels"]) == 28
+
+
+def test_dataset_command_records_a_campaign(tmp_path: Path):
+    out = tmp_path / "campaign"
+    result = run("dataset", "soft-skin", "--grasps", "2", "--workers", "1", "--out", str(out))
+    assert result.exit_code == 0, result.output
+    assert "50.9 %" in result.stdout  # the paper's success rate beside ours
+    again = run("dataset", "soft-skin", "--grasps", "2", "--out", str(out), "--json")
+    summary = json.loads(again.stdout)
+    assert summary["grasps"] == 2 and summary["paper"]["stability_rate"] == pytest.approx(0.6626)
+    assert sorted(p.name for p in (out / "grasps").iterdir()) == ["00000", "00001"]
+
+
+def test_dataset_and_learn_name_the_valid_rig(tmp_path: Path):
+    result = run("dataset", "parallel", "--grasps", "1", "--out", str(tmp_path / "x"))
+    assert result.exit_code == 2 and "soft-skin" in result.stderr
+    assert not (tmp_path / "x").exists()
+    result = run("learn", "soft-skin", "--data", str(tmp_path / "missing"))
+    assert result.exit_code == 2 and "not a data set" in result.stderr
+    result = run("learn", "soft-skin", "--data", str(tmp_path), "--models", "SVM-cubic")
+    assert result.exit_code == 2 and "SVM-linear" in result.stderr
+
+
+def test_learn_command_writes_tables_beside_the_paper(tmp_path: Path):
+    from graspkit.learn import save_dataset
+    from learn_synthetic import make_synthetic
+
+    data = save_dataset(make_synthetic(60, seed=1), tmp_path / "synthetic.npz")
+    out = tmp_path / "study"
+    args = ["learn", "soft-skin", "--data", str(data), "--out", str(out)]
+    fast = ["--models", "SVM-linear,SVM-RBF", "--no-curves", "--no-ablation"]
+    result = run(*args, *fast, "--json")
+    assert result.exit_code == 0, result.output
+    results = json.loads(result.stdout)
+    for target in ("success", "stability"):
+        for phase in ("SL", "CG"):
+            cell = results[target][phase]["SVM-linear"]
+            assert 0.0 <= cell["mean"] <= 1.0 and cell["std"] >= 0.0
+    assert (out / "results.json").is_file() and (out / "tables.txt").is_file()
+    tables = (out / "tables.txt").read_text()
+    assert "79.6" not in tables  # no location data, no location row
+    assert "Table I" in tables and "78.7 ± 2.0" in tables  # the paper's SVM-linear SL cell
+
+
+def test_train_predictor_writes_a_model_once(tmp_path: Path):
+    from graspkit.learn import save_dataset
+    from learn_synthetic import make_synthetic
+
+    data = save_dataset(make_synthetic(60, seed=2, t_cg=495, t_sl=45), tmp_path / "d.npz")
+    out = tmp_path / "model"
+    args = ["train-predictor", "soft-skin", "--data", str(data), "--out", str(out)]
+    result = run(*args, "--model", "FFNN", "--max-epochs", "2", "--json")
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["folder"] == str(out)
+    assert (out / "predictor.json").is_file()
+    again = run(*args, "--model", "FFNN", "--max-epochs", "2")
+    assert again.exit_code == 2 and "overwrite" in again.stderr

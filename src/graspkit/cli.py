@@ -17,10 +17,11 @@ from rich.table import Table
 
 from graspkit import api
 from graspkit.catalog import load_catalog
-from graspkit.errors import GraspkitError
+from graspkit.errors import GraspkitError, UnknownNameError
 from graspkit.experiments.slip_anfis.training import TRAINING_OBJECTS
 from graspkit.report.folder import write_episode
 from graspkit.rigs import RIGS
+from graspkit.soft.rig import SOFT_SKIN
 from graspkit.trace.format import jsonable
 
 __all__ = ["app", "main"]
@@ -134,6 +135,20 @@ def rigs_command(as_json: JsonOpt = False) -> None:
                 "max_force_n": rig.gripper.drive.max_force_n,
             }
         )
+    soft = SOFT_SKIN
+    rows.append(
+        {
+            "name": soft.name,
+            "source": soft.source,
+            "description": soft.description,
+            "sensors": soft.sensors,
+            "controllers": list(soft.controllers),
+            "default_controller": soft.controllers[0],
+            "default_force_n": None,
+            "max_force_n": None,
+            "channels": list(soft.channels),
+        }
+    )
     if as_json:
         _print_json(rows)
         return
@@ -147,7 +162,7 @@ def rigs_command(as_json: JsonOpt = False) -> None:
             row["description"],
             ", ".join(row["sensors"]),
             ", ".join(row["controllers"]),
-            f"(0, {row['max_force_n']:g}]",
+            "passive" if row["max_force_n"] is None else f"(0, {row['max_force_n']:g}]",
         )
     out_console.print(table)
 
@@ -173,6 +188,9 @@ def grasp_command(
     snapshot: Annotated[bool, typer.Option(help="Render a scene snapshot (needs EGL).")] = True,
 ) -> None:
     """Run one grasp episode; write its trace, metadata, figure and snapshot under --out."""
+    if rig == SOFT_SKIN.name:
+        _soft_grasp(object_name, controller, force, seed, catalog, assignments, out, as_json)
+        return
     result = api.grasp(object_name, rig, controller, force, seed, catalog, assignments or ())
     folder = write_episode(result, out, snapshot=snapshot)
     labels = result.labels.to_dict()
@@ -232,7 +250,7 @@ def min_force_command(
 @_guard
 def reproduce_command(
     experiment: Annotated[
-        str, typer.Argument(metavar="RIG", help="Experiment (see the list below).")
+        str, typer.Argument(metavar="RIG", help="Experiment: slip-anfis (seed 003).")
     ],
     seeds: Annotated[int, typer.Option("--seeds", min=1, help="Seeds per condition.")] = 5,
     out: Annotated[Path, typer.Option("--out", help="Folder for figures and data.")] = Path(
@@ -324,6 +342,241 @@ def train_anfis_command(
     out_console.print(
         f"use it with: graspkit grasp tomato --rig slip-anfis --set controller.model={out}"
     )
+
+
+SOFT_RIG_ARG = Annotated[str, typer.Argument(metavar="RIG", help="The rig: soft-skin.")]
+
+
+def _check_soft_rig(rig: str) -> None:
+    if rig != SOFT_SKIN.name:
+        raise UnknownNameError("rig", rig, (SOFT_SKIN.name,), "with a grasp data set")
+
+
+@app.command("dataset")
+@_guard
+def dataset_command(
+    rig: SOFT_RIG_ARG,
+    grasps: Annotated[int, typer.Option("--grasps", min=1, help="Grasps in the campaign.")] = 2585,
+    out: Annotated[Path, typer.Option("--out", help="Campaign folder (resumable).")] = Path(
+        "runs/soft-skin"
+    ),
+    workers: Annotated[
+        int | None, typer.Option("--workers", min=1, help="Processes; default every core.")
+    ] = None,
+    seed: SeedOpt = 0,
+    study: Annotated[
+        str, typer.Option("--study", help="main: random objects; location: 5 spots on a bar.")
+    ] = "main",
+    predictor: Annotated[
+        Path | None,
+        typer.Option("--predictor", help="Predict live after the small lift with this model."),
+    ] = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Record a seed 004 grasp campaign: one trace per grasp, resumable, on every core."""
+    from rich.progress import MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    from graspkit.learn.paper import PAPER_NOVEL_OBJECTS
+    from graspkit.soft.campaign import run_campaign
+
+    _check_soft_rig(rig)
+    columns = (*Progress.get_default_columns()[:2], MofNCompleteColumn(), TimeRemainingColumn())
+    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task(f"{rig} grasps", total=grasps)
+        summary = run_campaign(
+            out,
+            grasps,
+            seed,
+            workers,
+            study,
+            lambda n, total: bar.update(task, advance=n, total=total),
+            predictor,
+        )
+    result = {**summary.to_dict(), "folder": str(out)}
+    if as_json:
+        _print_json(result)
+        return
+    paper = result["paper"]
+    assert isinstance(paper, dict)
+    table = Table(title=f"{rig} campaign: {summary.grasps} grasps in {out}")
+    for column in ("quantity", "ours", "paper (seed 004)"):
+        table.add_column(column, justify="right")
+    table.add_row("grasps", str(summary.grasps), str(paper["grasps"]))
+    table.add_row("success rate", _pct(summary.success_rate), _pct(paper["success_rate"]))
+    table.add_row(
+        "stability rate (of lifted)", _pct(summary.stability_rate), _pct(paper["stability_rate"])
+    )
+    if summary.live_prediction is not None:
+        live = summary.live_prediction
+        for key in ("success_accuracy", "stability_accuracy"):
+            paper_live = f"{_pct(PAPER_NOVEL_OBJECTS[key])} (novel objects)"
+            table.add_row(f"live {key.replace('_', ' ')}", _pct(live[key]), paper_live)
+    out_console.print(table)
+    objects = Table(title="per object")
+    for column in ("object", "grasps", "success rate"):
+        objects.add_column(column, justify="right")
+    for name, row in summary.per_object.items():
+        objects.add_row(name, str(int(row["grasps"])), _pct(row["success_rate"]))
+    out_console.print(objects)
+
+
+@app.command("learn")
+@_guard
+def learn_command(
+    rig: SOFT_RIG_ARG,
+    data: Annotated[
+        Path,
+        typer.Option(
+            "--data", help="Campaign folder, recordings folder (labels.csv) or saved data set."
+        ),
+    ],
+    location_data: Annotated[
+        Path | None,
+        typer.Option("--location-data", help="A --study location campaign for Fig. 11."),
+    ] = None,
+    models: Annotated[
+        str, typer.Option("--models", help="Comma-separated models.")
+    ] = "LSTM,FFNN,SVM-RBF,SVM-linear,SVM-poly,ST-HMP",
+    seed: SeedOpt = 0,
+    max_epochs: Annotated[
+        int, typer.Option("--max-epochs", min=1, help="Most epochs per network fit.")
+    ] = 200,
+    curves: Annotated[bool, typer.Option(help="Learning curves (Fig. 4).")] = True,
+    ablation: Annotated[bool, typer.Option(help="Single-sensor study (Figs. 7-8).")] = True,
+    out: Annotated[Path, typer.Option("--out", help="Folder for tables, figures, JSON.")] = Path(
+        "runs/soft-skin-study"
+    ),
+    as_json: JsonOpt = False,
+) -> None:
+    """Predict grasp success and stability beside seed 004 (Table I, Figs. 4, 7, 8, 11)."""
+    from rich.progress import MofNCompleteColumn, Progress, TimeElapsedColumn
+
+    from graspkit.learn import MODELS, Training
+    from graspkit.learn.report import study_tables, write_study_report
+    from graspkit.soft.study import open_dataset, soft_skin_study
+
+    _check_soft_rig(rig)
+    names = [m.strip() for m in models.split(",") if m.strip()]
+    for name in names:
+        MODELS[name]  # an unknown model fails before any loading
+    dataset = open_dataset(data)
+    location = None if location_data is None else open_dataset(location_data)
+    columns = (*Progress.get_default_columns()[:2], MofNCompleteColumn(), TimeElapsedColumn())
+    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task("grasp-outcome study", total=None)
+        results = soft_skin_study(
+            dataset,
+            location=location,
+            models=names,
+            seed=seed,
+            training=Training(max_epochs=max_epochs),
+            curves=curves,
+            ablation=ablation,
+            progress=lambda what, n, total: bar.update(
+                task, advance=n, total=total, description=what
+            ),
+        )
+    paths = write_study_report(results, out)
+    if as_json:
+        _print_json(results)
+        return
+    for table in study_tables(results):
+        out_console.print(table)
+    out_console.print(f"tables, figures and results.json in {out}/ ({len(paths)} files)")
+
+
+@app.command("train-predictor")
+@_guard
+def train_predictor_command(
+    rig: SOFT_RIG_ARG,
+    data: Annotated[Path, typer.Option("--data", help="Campaign or recordings folder.")],
+    out: Annotated[Path, typer.Option("--out", help="Model folder to write.")] = Path(
+        "runs/soft-skin-predictor"
+    ),
+    model: Annotated[str, typer.Option("--model", help="LSTM or FFNN.")] = "LSTM",
+    phase: Annotated[str, typer.Option("--phase", help="SL or CG.")] = "SL",
+    seed: SeedOpt = 0,
+    max_epochs: Annotated[
+        int, typer.Option("--max-epochs", min=1, help="Most epochs per network fit.")
+    ] = 200,
+    overwrite: Annotated[bool, typer.Option(help="Replace a model folder already there.")] = False,
+    as_json: JsonOpt = False,
+) -> None:
+    """Train the live success/stability predictor that `dataset --predictor` runs after SL."""
+    from graspkit.learn import Training
+    from graspkit.learn.predictor import train_predictor
+    from graspkit.soft.study import open_dataset
+
+    _check_soft_rig(rig)
+    predictor = train_predictor(
+        open_dataset(data), model, phase, seed, Training(max_epochs=max_epochs)
+    )
+    path = predictor.save(out, overwrite=overwrite)
+    summary = {"model": model, "phase": phase, "folder": str(path), **predictor.describe()}
+    if as_json:
+        _print_json(summary)
+        return
+    table = Table(title=f"{rig} live predictor")
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    for key, value in summary.items():
+        table.add_row(key, _fmt(value))
+    out_console.print(table)
+    out_console.print(f"use it with: graspkit dataset {rig} --predictor {path} --out DIR")
+
+
+def _pct(value: object) -> str:
+    if not isinstance(value, int | float) or math.isnan(value):
+        return "n/a"
+    return f"{100 * value:.1f} %"
+
+
+def _soft_grasp(
+    object_name: str,
+    controller: str | None,
+    force: float | None,
+    seed: int,
+    catalog: Path | None,
+    assignments: list[str] | None,
+    out: Path,
+    as_json: bool,
+) -> None:
+    """``graspkit grasp OBJECT --rig soft-skin``: one grasp of the seed 004 routine."""
+    from graspkit.soft.campaign import run_named_grasp
+
+    for option, value in (
+        ("--force", force),
+        ("--catalog", catalog),
+        ("--set", assignments or None),
+    ):
+        if value is not None:
+            raise GraspkitError(
+                f"{option} does not apply to the soft-skin rig (a passive gripper on its own "
+                "objects, see src/graspkit/soft/objects.toml)"
+            )
+    if controller not in (None, *SOFT_SKIN.controllers):
+        raise UnknownNameError(
+            "controller", str(controller), SOFT_SKIN.controllers, "for soft-skin"
+        )
+    grasp, folder = run_named_grasp(object_name, seed, out)
+    summary = {
+        "object": object_name,
+        "rig": SOFT_SKIN.name,
+        "seed": seed,
+        "success": grasp.success,
+        "stable": grasp.stable,
+        "folder": str(folder),
+    }
+    if as_json:
+        _print_json(summary)
+        return
+    table = Table(title=f"grasp: {object_name} on soft-skin")
+    table.add_column("label")
+    table.add_column("value", justify="right")
+    for key in ("success", "stable"):
+        table.add_row(key, str(summary[key]))
+    out_console.print(table)
+    out_console.print(f"report written to {folder}/ (trace.parquet, meta.json, figure.png)")
 
 
 def _fmt(value: object) -> str:

@@ -2,8 +2,8 @@
 
 Arrays in, accuracies out: a :class:`GraspDataset` (from the simulator, from
 :func:`load_recordings` or from :func:`load_dataset`), per-time-step normalisation, six
-classifiers behind one registry, the 5-fold protocol and the study that reproduces the
-paper's tables.
+classifiers behind one registry, the 5-fold protocol, the study that reproduces the
+paper's tables, and a predictor saved to disk for live prediction after the small lift.
 """
 
 from graspkit.learn.channels import CHANNELS, FINGERS, SENSOR_GROUPS, group_channels
@@ -25,6 +25,16 @@ from graspkit.learn.paper import (
     PublishedScore,
     paper_reference,
 )
+from graspkit.learn.predictor import (
+    PREDICTOR_FORMAT,
+    SAVABLE_MODELS,
+    GraspPrediction,
+    GraspPredictor,
+    PredictorError,
+    TargetFit,
+    load_predictor,
+    train_predictor,
+)
 from graspkit.learn.preprocess import TimeStepNormalizer
 from graspkit.learn.protocol import (
     TARGETS,
@@ -35,6 +45,7 @@ from graspkit.learn.protocol import (
     sensor_ablation,
     task_data,
 )
+from graspkit.learn.report import render_tables, study_tables, write_study_report
 from graspkit.learn.scores import (
     FoldResult,
     FoldScores,
@@ -57,6 +68,8 @@ __all__ = [
     "PAPER_STABILITY_BEST",
     "PAPER_TABLE_I",
     "PHASES",
+    "PREDICTOR_FORMAT",
+    "SAVABLE_MODELS",
     "SENSOR_GROUPS",
     "TARGETS",
     "FoldResult",
@@ -64,13 +77,17 @@ __all__ = [
     "FoldSplit",
     "GraspClassifier",
     "GraspDataset",
+    "GraspPrediction",
+    "GraspPredictor",
     "LearningCurve",
     "LocationScores",
     "NovelObjectScores",
+    "PredictorError",
     "Progress",
     "PublishedScore",
     "RecordingError",
     "StudyOptions",
+    "TargetFit",
     "TimeStepNormalizer",
     "Training",
     "cross_validation_splits",
@@ -78,13 +95,18 @@ __all__ = [
     "group_channels",
     "learning_curve",
     "load_dataset",
+    "load_predictor",
     "load_recordings",
     "location_study",
     "make_model",
     "novel_objects",
     "paper_reference",
+    "render_tables",
     "run_study",
     "save_dataset",
     "sensor_ablation",
+    "study_tables",
     "task_data",
+    "train_predictor",
+    "write_study_report",
 ]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 
 import matplotlib
@@ -26,9 +27,16 @@ _MODE_UNITS = {
 }
 
 
-def shade_phases(ax: Axes, time_s: np.ndarray, phase: np.ndarray, label: bool) -> None:
-    """Shade alternating phase spans; name them above the axes when ``label``."""
-    names = list(Phase)
+def shade_phases(
+    ax: Axes,
+    time_s: np.ndarray,
+    phase: np.ndarray,
+    label: bool,
+    names: Sequence[str] | None = None,
+) -> None:
+    """Shade alternating phase spans; name them (``names[code]``, default the episode's
+    phases) above the axes when ``label``."""
+    names = [p.value for p in Phase] if names is None else list(names)
     edges = np.flatnonzero(np.diff(phase)) + 1
     starts = np.r_[0, edges]
     ends = np.r_[edges, len(phase) - 1]
@@ -38,7 +46,7 @@ def shade_phases(ax: Axes, time_s: np.ndarray, phase: np.ndarray, label: bool) -
             ax.text(
                 (time_s[a] + time_s[b]) / 2,
                 1.02,
-                names[phase[a]].value.replace("_", " "),
+                names[phase[a]].replace("_", " "),
                 transform=ax.get_xaxis_transform(),
                 ha="center",
                 va="bottom",

@@ -3,7 +3,7 @@
 from graspkit.learn.models.base import GraspClassifier, LabelCodes, Training, flatten
 from graspkit.learn.models.ffnn import FFNN_HIDDEN, FfnnClassifier
 from graspkit.learn.models.lstm import LSTM_HIDDEN, LstmClassifier
-from graspkit.learn.models.net import NetClassifier, TrainingLog, torch_session
+from graspkit.learn.models.net import NetClassifier, NetState, TrainingLog, torch_session
 from graspkit.learn.models.registry import MODEL_NAMES, MODELS, ModelFactory, make_model
 from graspkit.learn.models.sthmp import SthmpClassifier, SthmpConfig, SthmpFeatures
 from graspkit.learn.models.svm import SVM_KERNELS, SvmClassifier
@@ -20,6 +20,7 @@ __all__ = [
     "LstmClassifier",
     "ModelFactory",
     "NetClassifier",
+    "NetState",
     "SthmpClassifier",
     "SthmpConfig",
     "SthmpFeatures",

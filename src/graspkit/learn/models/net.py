@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import os
 from abc import ABC, abstractmethod
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
 
@@ -13,10 +13,10 @@ import numpy as np
 import torch
 from torch import nn
 
-from graspkit.errors import GraspkitError
+from graspkit.errors import GraspkitError, InvalidValueError
 from graspkit.learn.models.base import LabelCodes, Training, check_recordings
 
-__all__ = ["NetClassifier", "TrainingLog", "torch_session"]
+__all__ = ["NetClassifier", "NetState", "TrainingLog", "torch_session"]
 
 _PREDICT_BATCH = 1024
 
@@ -34,6 +34,28 @@ class TrainingLog:
     epochs: int
     best_epoch: int
     best_val_loss: float
+
+
+@dataclass(frozen=True, eq=False)
+class NetState:
+    """Everything a fitted network needs to predict again: weights, classes, input shape.
+
+    Plain tensors, arrays and numbers, so it can be written without pickling objects
+    (``torch.save(state.weights, ...)`` and ``torch.load(..., weights_only=True)``).
+
+    Attributes:
+        weights: The module's ``state_dict``: parameter name -> float32 tensor.
+        classes: The sorted training labels; class index ``k`` is ``classes[k]``.
+        n_time: Time steps of the recordings the network was trained on.
+        n_channels: Channels of those recordings.
+        log: How its training went; None when unknown.
+    """
+
+    weights: Mapping[str, torch.Tensor]
+    classes: np.ndarray
+    n_time: int
+    n_channels: int
+    log: TrainingLog | None = None
 
 
 @contextmanager
@@ -78,6 +100,7 @@ class NetClassifier(ABC):
         self.log: TrainingLog | None = None
         self._module: nn.Module | None = None
         self._codes: LabelCodes | None = None
+        self._input_shape: tuple[int, int] | None = None
 
     @abstractmethod
     def _build(self, n_time: int, n_channels: int, n_classes: int) -> nn.Module:
@@ -104,9 +127,77 @@ class NetClassifier(ABC):
                 module, self._inputs(x_train), y_t, self._inputs(x_val), y_v, self.training
             )
         self._module, self._codes = module, codes
+        self._input_shape = (x_train.shape[1], x_train.shape[2])
+
+    @property
+    def classes(self) -> np.ndarray:
+        """The training labels in class-index order (columns of :meth:`predict_proba`)."""
+        if self._codes is None:
+            raise GraspkitError(f"{self.name} is not fitted")
+        return self._codes.classes
 
     def predict(self, x: np.ndarray) -> np.ndarray:
         """Labels of the highest logit."""
+        logits, codes = self._logits(x)
+        if logits.shape[0] == 0:
+            return codes.decode(np.zeros(0, dtype=np.int64))
+        return codes.decode(logits.argmax(dim=1).numpy())
+
+    def predict_proba(self, x: np.ndarray) -> np.ndarray:
+        """Softmax of the logits, float64 ``(n_grasps, n_classes)``, columns as :attr:`classes`."""
+        logits, _ = self._logits(x)
+        proba: np.ndarray = torch.softmax(logits, dim=1).numpy().astype(np.float64)
+        return proba
+
+    def state(self) -> NetState:
+        """A copy of the trained state, for :meth:`load_state` (here or in a new instance).
+
+        Raises:
+            GraspkitError: Not fitted.
+        """
+        if self._module is None or self._codes is None or self._input_shape is None:
+            raise GraspkitError(f"{self.name} is not fitted")
+        weights = {k: v.detach().clone() for k, v in self._module.state_dict().items()}
+        n_time, n_channels = self._input_shape
+        return NetState(weights, self._codes.classes.copy(), n_time, n_channels, self.log)
+
+    def load_state(self, state: NetState) -> None:
+        """Become the fitted network of ``state``, as if :meth:`fit` had produced it.
+
+        Raises:
+            InvalidValueError: The classes are not two or more sorted distinct labels, the
+                input shape is not positive, or the weights do not fit this network's module
+                (names, shapes or dtypes).
+        """
+        classes = np.asarray(state.classes)
+        codes = LabelCodes.fit(classes)
+        if not np.array_equal(codes.classes, classes):
+            raise InvalidValueError("state.classes", classes.tolist(), "sorted distinct labels")
+        if state.n_time < 1 or state.n_channels < 1:
+            raise InvalidValueError(
+                "state input shape", (state.n_time, state.n_channels), "(T >= 1, n_channels >= 1)"
+            )
+        with torch_session(self.seed, self.training.threads):
+            module = self._build(state.n_time, state.n_channels, codes.classes.size)
+        expected = {k: (tuple(v.shape), v.dtype) for k, v in module.state_dict().items()}
+        given = {k: (tuple(v.shape), v.dtype) for k, v in state.weights.items()}
+        if given != expected:
+            wrong = sorted(
+                k for k in given.keys() | expected.keys() if given.get(k) != expected.get(k)
+            )
+            raise InvalidValueError(
+                f"{self.name} weights {wrong}",
+                [given.get(k) for k in wrong],
+                f"{[expected.get(k) for k in wrong]} for input ({state.n_time}, "
+                f"{state.n_channels}) and {codes.classes.size} classes",
+            )
+        module.load_state_dict(dict(state.weights), strict=True)
+        module.eval()
+        self._module, self._codes, self.log = module, codes, state.log
+        self._input_shape = (state.n_time, state.n_channels)
+
+    def _logits(self, x: np.ndarray) -> tuple[torch.Tensor, LabelCodes]:
+        """Logits ``(n_grasps, n_classes)`` of the fitted network, in batches, and its codes."""
         if self._module is None or self._codes is None:
             raise GraspkitError(f"{self.name} is not fitted")
         inputs = self._inputs(check_recordings(x))
@@ -117,8 +208,8 @@ class NetClassifier(ABC):
                 for i in range(0, inputs.shape[0], _PREDICT_BATCH)
             ]
         if not logits:
-            return self._codes.decode(np.zeros(0, dtype=np.int64))
-        return self._codes.decode(torch.cat(logits).argmax(dim=1).numpy())
+            return torch.zeros((0, self._codes.classes.size)), self._codes
+        return torch.cat(logits), self._codes
 
 
 def _train(
