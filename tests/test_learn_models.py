@@ -97,15 +97,16 @@ def test_multiclass_labels_come_back(split):
         assert set(model.predict(x_test).tolist()) <= {10, 11, 12}
 
 
-def test_sthmp_has_750_features():
+def test_sthmp_has_750_features_with_absolute_pooling():
     ds = make_synthetic(8, t_sl=45)
-    features = SthmpFeatures(seed=0).fit(ds.sl)
+    features = SthmpFeatures(SthmpConfig(split_sign=False), seed=0).fit(ds.sl)
     pooled = features.transform(ds.sl)
-    assert SthmpConfig().n_features == 750 and pooled.shape == (8, 750)
+    assert pooled.shape == (8, 750)  # 50 atoms x (1 + 2 + 4 + 8) segments, seed 004
     assert (pooled >= 0).all()
     # coarse level first: the whole-sequence maximum bounds every finer segment's
     np.testing.assert_array_equal(pooled[:, :50], pooled[:, 50:150].reshape(8, 2, 50).max(1))
-    assert SthmpConfig(split_sign=True).n_features == 1500
+    assert SthmpConfig().n_features == 1500  # the default pools signs apart
+    assert SthmpFeatures(seed=0).fit(ds.sl).transform(ds.sl).shape == (8, 1500)
 
 
 def test_sthmp_needs_eight_time_steps():

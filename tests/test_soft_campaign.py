@@ -19,6 +19,7 @@ from graspkit.soft import (
     load_campaign,
     plan_grasp,
     run_campaign,
+    run_grasp,
     run_soft_grasp,
     summarize,
 )
@@ -173,9 +174,15 @@ def test_location_study_grasps_the_bar_at_five_places() -> None:
     assert [p.location for p in plans] == [0, 1, 2, 3, 4]
     assert all(p.objects[0].spec.name == "wood_bar" for p in plans)
     for plan, offset in zip(plans, LOCATION_OFFSETS_M, strict=True):
-        bar_yaw = plan.target.yaw_rad + math.pi / 2  # the fingers close across the bar
+        bar_yaw = plan.target.yaw_rad  # the fingers close across the bar, along palm y
         dx, dy = plan.target.x_m - plan.objects[0].x_m, plan.target.y_m - plan.objects[0].y_m
         assert dx * math.cos(bar_yaw) + dy * math.sin(bar_yaw) == pytest.approx(offset, abs=0.008)
+
+
+def test_the_bar_is_lifted_from_its_middle(tmp_path) -> None:
+    """The fingers close across the bar, not along it (80 mm would not fit the opening)."""
+    summary = run_grasp(2, 0, tmp_path, "location")
+    assert summary["location"] == 2 and summary["success"]
 
 
 def test_named_grasp_writes_a_figure(tmp_path) -> None:

@@ -238,12 +238,7 @@ def min_force_command(
     if as_json:
         _print_json(summary)
         return
-    table = Table(title=f"minimum grip force: {object_name} on {rig}")
-    table.add_column("quantity")
-    table.add_column("value", justify="right")
-    for key, value in summary.items():
-        table.add_row(key, _fmt(value))
-    out_console.print(table)
+    _print_quantities(f"minimum grip force: {object_name} on {rig}", summary)
 
 
 @app.command("reproduce")
@@ -333,12 +328,7 @@ def train_anfis_command(
     if as_json:
         _print_json(summary)
         return
-    table = Table(title="ANFIS trained on successful simulated grasps")
-    table.add_column("quantity")
-    table.add_column("value", justify="right")
-    for key, value in summary.items():
-        table.add_row(key, _fmt(value))
-    out_console.print(table)
+    _print_quantities("ANFIS trained on successful simulated grasps", summary)
     out_console.print(
         f"use it with: graspkit grasp tomato --rig slip-anfis --set controller.model={out}"
     )
@@ -516,12 +506,7 @@ def train_predictor_command(
     if as_json:
         _print_json(summary)
         return
-    table = Table(title=f"{rig} live predictor")
-    table.add_column("quantity")
-    table.add_column("value", justify="right")
-    for key, value in summary.items():
-        table.add_row(key, _fmt(value))
-    out_console.print(table)
+    _print_quantities(f"{rig} live predictor", summary)
     out_console.print(f"use it with: graspkit dataset {rig} --predictor {path} --out DIR")
 
 
@@ -577,6 +562,15 @@ def _soft_grasp(
         table.add_row(key, str(summary[key]))
     out_console.print(table)
     out_console.print(f"report written to {folder}/ (trace.parquet, meta.json, figure.png)")
+
+
+def _print_quantities(title: str, summary: dict[str, Any]) -> None:
+    table = Table(title=title)
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    for key, value in summary.items():
+        table.add_row(key, _fmt(value))
+    out_console.print(table)
 
 
 def _fmt(value: object) -> str:

@@ -6,9 +6,11 @@ Messages are one line, name the offending value and list the valid choices.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from pathlib import Path
 
 __all__ = [
     "CatalogError",
+    "FileProblemError",
     "GraspkitError",
     "InvalidValueError",
     "SimulationError",
@@ -51,6 +53,20 @@ class InvalidValueError(GraspkitError, ValueError):
         self.value = value
         self.expected = expected
         super().__init__(f"invalid {field}={value!r}: expected {expected}")
+
+
+class FileProblemError(GraspkitError):
+    """A file or folder that cannot be used, with what is wrong with it.
+
+    Attributes:
+        path: The offending file or folder.
+        problem: What is wrong with it.
+    """
+
+    def __init__(self, path: Path, problem: str) -> None:
+        self.path = path
+        self.problem = problem
+        super().__init__(f"{path}: {problem}")
 
 
 class CatalogError(GraspkitError):

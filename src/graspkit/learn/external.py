@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import pyarrow.parquet as pq
 
-from graspkit.errors import GraspkitError, InvalidValueError
+from graspkit.errors import FileProblemError, InvalidValueError
 from graspkit.learn.dataset import PHASES, GraspDataset
 
 __all__ = [
@@ -44,18 +44,8 @@ _TRUE = frozenset({"1", "true", "t", "yes", "y"})
 _FALSE = frozenset({"0", "false", "f", "no", "n"})
 
 
-class RecordingError(GraspkitError):
-    """A recordings folder, label table or grasp file that cannot be used.
-
-    Attributes:
-        path: The offending file or folder.
-        problem: What is wrong with it.
-    """
-
-    def __init__(self, path: Path, problem: str) -> None:
-        self.path = path
-        self.problem = problem
-        super().__init__(f"{path}: {problem}")
+class RecordingError(FileProblemError):
+    """A recordings folder, label table or grasp file that cannot be used."""
 
 
 @dataclass(frozen=True)

@@ -36,7 +36,7 @@ import numpy.typing as npt
 import torch
 
 from graspkit import __version__
-from graspkit.errors import GraspkitError, InvalidValueError, UnknownNameError
+from graspkit.errors import FileProblemError, GraspkitError, InvalidValueError, UnknownNameError
 from graspkit.learn.dataset import PHASES, GraspDataset
 from graspkit.learn.models import MODELS, GraspClassifier, NetClassifier, Training, make_model
 from graspkit.learn.models.net import NetState
@@ -73,18 +73,8 @@ _SEED_KEY = 5
 """Sub-seed namespace of the predictor (the protocol uses 0-4)."""
 
 
-class PredictorError(GraspkitError):
-    """A predictor folder that cannot be written or read.
-
-    Attributes:
-        path: The offending folder or file.
-        problem: What is wrong with it.
-    """
-
-    def __init__(self, path: Path, problem: str) -> None:
-        self.path = path
-        self.problem = problem
-        super().__init__(f"{path}: {problem}")
+class PredictorError(FileProblemError):
+    """A predictor folder that cannot be written or read."""
 
 
 @dataclass(frozen=True)

@@ -89,7 +89,7 @@ def plan_grasp(
         target = Target(
             along * math.cos(yaw),
             along * math.sin(yaw),
-            yaw - math.pi / 2,
+            yaw,  # the palm's y (the closing line) across the bar's long x axis
             TRAY_FLOOR_Z + 2 * bar.rest_height_m,
         )
         return GraspPlan([bar], target, location, True)

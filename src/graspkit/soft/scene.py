@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 from graspkit.catalog.spec import ObjectSpec
 from graspkit.soft.gripper import SoftGripperSpec
+from graspkit.world.mjcf import mjcf_number as _f
+from graspkit.world.mjcf import mjcf_vector as _v
 from graspkit.world.scene import SURFACE_RGBA
 
 __all__ = [
@@ -292,14 +294,6 @@ def _add_sensors(root: ET.Element, g: SoftGripperSpec) -> None:
         ET.SubElement(sensors, "jointpos", name=joint, joint=joint)
     for side in FINGERS:
         ET.SubElement(sensors, "tendonpos", name=f"{side}_curl", tendon=f"{side}_sma")
-
-
-def _f(value: float) -> str:
-    return f"{value:.10g}"
-
-
-def _v(values: tuple[float, ...]) -> str:
-    return " ".join(_f(v) for v in values)
 
 
 def quat_about_z(yaw_rad: float) -> tuple[float, float, float, float]:

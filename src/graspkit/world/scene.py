@@ -14,6 +14,8 @@ from graspkit.catalog.spec import ObjectSpec
 from graspkit.errors import InvalidValueError
 from graspkit.world.flesh import FleshChain, flesh_chain
 from graspkit.world.gripper import ParallelGripperSpec
+from graspkit.world.mjcf import mjcf_number as _f
+from graspkit.world.mjcf import mjcf_vector as _v
 
 __all__ = ["MOUNT_SERVO", "TRUTH_SENSORS", "ObjectPose", "SceneOptions", "build_scene_xml"]
 
@@ -442,11 +444,3 @@ def _add_sensors(root: ET.Element) -> None:
     sensors = ET.SubElement(root, "sensor")
     for name, tag, attrs in TRUTH_SENSORS:
         ET.SubElement(sensors, tag, {"name": name, **attrs})
-
-
-def _f(value: float) -> str:
-    return f"{value:.10g}"
-
-
-def _v(values: tuple[float, ...]) -> str:
-    return " ".join(_f(v) for v in values)

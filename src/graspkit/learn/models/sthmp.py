@@ -36,9 +36,11 @@ class SthmpConfig:
         max_frames: Frames drawn at random from the training grasps to learn the dictionary.
         dictionary_epochs: Passes of the mini-batch dictionary learning over those frames.
         split_sign: Pool the positive and negative parts of each code apart (``2 * n_atoms``
-            codes, twice the features) instead of their absolute value. Off in ST-HMP; after
-            the per-time-step normalisation a class that differs only in the sign of a
-            deviation is invisible to absolute pooling, and this keeps it.
+            codes, twice the features) instead of their absolute value. Assumed on (seed 004
+            does not say how it pools): after the per-time-step normalisation a class that
+            differs only in the sign of a deviation is invisible to absolute pooling. Measured
+            on a 2585-grasp soft-skin campaign, success from SL, 2000/585 split: absolute
+            pooling 56 % (the majority class is 58 %), split signs 75 %.
     """
 
     n_atoms: int = 50
@@ -47,7 +49,7 @@ class SthmpConfig:
     window: int = 1
     max_frames: int = 20_000
     dictionary_epochs: int = 10
-    split_sign: bool = False
+    split_sign: bool = True
 
     def __post_init__(self) -> None:
         for name in ("n_atoms", "n_nonzero", "window", "max_frames", "dictionary_epochs"):
@@ -58,7 +60,8 @@ class SthmpConfig:
 
     @property
     def n_features(self) -> int:
-        """Pooled features per grasp: atoms times segments (50 * 15 = 750 in seed 004)."""
+        """Pooled features per grasp: atoms times segments (50 * 15 = 750 in seed 004), twice
+        that with split signs."""
         return self.n_atoms * sum(self.levels) * (2 if self.split_sign else 1)
 
 
