@@ -16,6 +16,7 @@ from enum import StrEnum
 import mujoco
 import numpy as np
 
+from graspkit.learn.channels import CHANNELS
 from graspkit.soft.gripper import SoftGripperSpec
 from graspkit.soft.scene import (
     FINGERS,
@@ -353,7 +354,8 @@ class _SoftSim:
     def recorded(self, phase: SoftPhase) -> np.ndarray:
         """Skin values recorded so far in ``phase``, shape (rows, 28)."""
         code = SOFT_PHASE_CODES[phase]
-        return np.array([row[3] for row in self.rows if row[1] == code])
+        rows = [row[3] for row in self.rows if row[1] == code]
+        return np.array(rows) if rows else np.empty((0, len(CHANNELS)))
 
     def result(self, success: bool, stable: bool) -> SoftGrasp:
         t, phase, counts, values, state = zip(*self.rows, strict=True)
