@@ -153,6 +153,8 @@ def test_dataset_and_learn_name_the_valid_rig(tmp_path: Path):
     assert result.exit_code == 2 and "not a data set" in result.stderr
     result = run("learn", "soft-skin", "--data", str(tmp_path), "--models", "SVM-cubic")
     assert result.exit_code == 2 and "SVM-linear" in result.stderr
+    result = run("learn", "soft-skin", "--data", str(tmp_path), "--phases", "SL,lift")
+    assert result.exit_code == 2 and "lift" in result.stderr and "CG" in result.stderr
 
 
 def test_learn_command_writes_tables_beside_the_paper(tmp_path: Path):
@@ -174,6 +176,9 @@ def test_learn_command_writes_tables_beside_the_paper(tmp_path: Path):
     tables = (out / "tables.txt").read_text()
     assert "79.6" not in tables  # no location data, no location row
     assert "Table I" in tables and "78.7 ± 2.0" in tables  # the paper's SVM-linear SL cell
+    result = run(*args, *fast, "--phases", "SL", "--json")
+    assert result.exit_code == 0, result.output
+    assert set(json.loads(result.stdout)["success"]) == {"SL"}
 
 
 def test_train_predictor_writes_a_model_once(tmp_path: Path):

@@ -427,6 +427,9 @@ def learn_command(
     models: Annotated[
         str, typer.Option("--models", help="Comma-separated models.")
     ] = "LSTM,FFNN,SVM-RBF,SVM-linear,SVM-poly,ST-HMP",
+    phases: Annotated[
+        str, typer.Option("--phases", help="Comma-separated recordings: SL, CG.")
+    ] = "SL,CG",
     seed: SeedOpt = 0,
     max_epochs: Annotated[
         int, typer.Option("--max-epochs", min=1, help="Most epochs per network fit.")
@@ -442,6 +445,7 @@ def learn_command(
     from rich.progress import MofNCompleteColumn, Progress, TimeElapsedColumn
 
     from graspkit.learn import MODELS, Training
+    from graspkit.learn.dataset import PHASES
     from graspkit.learn.report import study_tables, write_study_report
     from graspkit.soft.study import open_dataset, soft_skin_study
 
@@ -449,6 +453,10 @@ def learn_command(
     names = [m.strip() for m in models.split(",") if m.strip()]
     for name in names:
         MODELS[name]  # an unknown model fails before any loading
+    chosen_phases = [p.strip() for p in phases.split(",") if p.strip()]
+    for phase in chosen_phases:
+        if phase not in PHASES:
+            raise UnknownNameError("phase", phase, PHASES)
     dataset = open_dataset(data)
     location = None if location_data is None else open_dataset(location_data)
     columns = (*Progress.get_default_columns()[:2], MofNCompleteColumn(), TimeElapsedColumn())
@@ -462,6 +470,7 @@ def learn_command(
             training=Training(max_epochs=max_epochs),
             curves=curves,
             ablation=ablation,
+            phases=chosen_phases,
             progress=lambda what, n, total: bar.update(
                 task, advance=n, total=total, description=what
             ),

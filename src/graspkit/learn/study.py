@@ -92,6 +92,10 @@ class StudyOptions:
         for target in (*self.targets, self.curve_target, self.ablation_target):
             if target not in TARGETS:
                 raise UnknownNameError("target", target, TARGETS)
+        if not self.targets or not self.phases:
+            raise InvalidValueError(
+                "phases/targets", (self.phases, self.targets), "at least one each"
+            )
         for phase in self.phases:
             if phase not in PHASES:
                 raise UnknownNameError("phase", phase, PHASES)

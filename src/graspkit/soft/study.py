@@ -77,12 +77,17 @@ def soft_skin_study(
     curves: bool = True,
     ablation: bool = True,
     novel: bool = True,
+    phases: Sequence[str] = ("SL", "CG"),
     progress: Progress | None = None,
 ) -> dict[str, Any]:
     """Table I, stability, learning curves (Fig. 4), sensor ablation (Figs. 7-8), novel objects
-    (sec. VII-E) and, from a location campaign, the grasp-location study (Fig. 11)."""
+    (sec. VII-E) and, from a location campaign, the grasp-location study (Fig. 11).
+
+    ``phases`` restricts the main table, curves and ablation to some recordings (``("SL",)``
+    skips the 16.5 s CG recordings, by far the longest to train on)."""
     held_out = novel_objects_in(dataset) if novel else ()
     options = StudyOptions(
+        phases=tuple(dict.fromkeys(phases)),
         training=training or Training(),
         curve_fractions=CURVE_FRACTIONS if curves else None,
         ablation_model="LSTM" if ablation and "LSTM" in models else None,
