@@ -125,6 +125,9 @@ def test_campaign_writes_one_trace_per_grasp(campaign) -> None:
     assert summary.grasps == 6
     saved = json.loads((out / "campaign.json").read_text())
     assert saved["paper"]["success_rate"] == pytest.approx(0.509)
+    # One gripper for the whole campaign: every grasp reads through the same skin unit.
+    units = {json.dumps(read_trace(f).meta["skin"]["units"]) for f in folders}
+    assert len(units) == 1
 
 
 def test_campaign_resumes_without_loss_or_duplicates(campaign, tmp_path) -> None:

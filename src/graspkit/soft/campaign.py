@@ -73,6 +73,12 @@ def _rng(seed: int, index: int, stream: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, index, stream]))
 
 
+def _skin_unit(seed: int) -> Skin:
+    """The campaign's one pair of skins: its IMU biases and gauge spread are drawn once per
+    campaign seed, not per grasp (seed 004 ran one gripper through all 2,585 grasps)."""
+    return Skin.build(np.random.default_rng(np.random.SeedSequence([seed, 1])))
+
+
 def plan_grasp(
     index: int, seed: int, study: str, gripper: SoftGripperSpec, object_name: str | None = None
 ) -> GraspPlan:
@@ -172,7 +178,7 @@ def _grasp(
     gripper = SoftGripperSpec()
     config = SoftConfig()
     plan = plan_grasp(index, seed, study, gripper, object_name)
-    skin = Skin.build(_rng(seed, index, 1))
+    skin = _skin_unit(seed)
     noise = _rng(seed, index, 2)
 
     def sample(
