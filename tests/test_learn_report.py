@@ -22,7 +22,7 @@ from graspkit.learn import (
     study_tables,
     write_study_report,
 )
-from graspkit.learn.report import REPORT_FILES
+from graspkit.learn.report import MAJORITY_ROW, REPORT_FILES
 from learn_synthetic import make_synthetic
 
 MODELS = ("SVM-linear", "SVM-RBF")  # fast, and both in Table I
@@ -71,7 +71,7 @@ def pct(score):
 
 def test_table_i_puts_the_paper_beside_every_model(results):
     table = rows(table_titled(study_tables(results), "Table I"))
-    assert set(PAPER_TABLE_I) | set(MODELS) == set(table)
+    assert set(PAPER_TABLE_I) | set(MODELS) | {MAJORITY_ROW} == set(table)
     for model in MODELS:
         for phase in ("CG", "SL"):
             ours = results["success"][phase][model]
@@ -81,6 +81,17 @@ def test_table_i_puts_the_paper_beside_every_model(results):
             assert table[model][f"{phase} Δ"] == f"{100 * (ours['mean'] - published.mean):+.1f}"
     assert table["LSTM"]["SL paper"] == pct(PAPER_TABLE_I["LSTM"]["SL"])
     assert table["LSTM"]["SL ours"] == table["LSTM"]["SL Δ"] == "—"  # not run: no Δ
+
+
+def test_score_tables_end_with_the_majority_class_beside_the_papers(fresh):
+    fresh["success_rate"], fresh["stability_rate"] = 0.3, 0.9  # majority: failure, stable
+    for words, ours, paper in (("Table I", "70.0", "50.9"), ("stability", "90.0", "66.3")):
+        table = rows(table_titled(study_tables(fresh), words))
+        majority = table[MAJORITY_ROW]
+        for phase in ("CG", "SL"):
+            assert majority[f"{phase} ours"] == ours
+            assert majority[f"{phase} paper"] == paper
+            assert majority[f"{phase} Δ"] == f"{float(ours) - float(paper):+.1f}"
 
 
 def test_delta_of_a_known_case(fresh):

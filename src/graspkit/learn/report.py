@@ -28,6 +28,7 @@ from graspkit.learn.paper import paper_reference
 
 __all__ = [
     "LOCATION_NAMES",
+    "MAJORITY_ROW",
     "REPORT_FILES",
     "render_tables",
     "study_tables",
@@ -49,6 +50,8 @@ _TARGETS = ("success", "stability")
 _PHASES = ("CG", "SL")  # Table I's column order (seed 004)
 _REQUIRED = ("n_grasps", "n_successful", "success_rate", "stability_rate")
 _NONE = "—"
+MAJORITY_ROW = "majority class"
+"""Row of the score tables: the accuracy of always answering the more frequent label."""
 _TABLE_WIDTH = 120
 _Outside = Literal["outside right center", "outside lower center"]
 _DELTA_NOTE = "Δ = ours − paper [percentage points]"
@@ -256,6 +259,12 @@ def _score_table(results: Mapping[str, Any], paper: Mapping[str, Any], target: s
             mine, theirs = _score(_dig(ours, phase, model)), _score(_dig(ref, phase, model))
             row += [_pct(*mine), _pct(*theirs), _delta(mine[0], theirs[0])]
         _row(table, *row)
+    mine_base, their_base = _baseline(results, target), _baseline(paper, target)
+    _row(
+        table,
+        MAJORITY_ROW,
+        *[_pct(mine_base), _pct(their_base), _delta(mine_base, their_base)] * len(phases),
+    )
     return table
 
 
