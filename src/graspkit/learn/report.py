@@ -434,7 +434,7 @@ def _ablation_figure(results: Mapping[str, Any], paper: Mapping[str, Any]) -> Fi
     """Accuracy with one sensor group as input, a panel per phase (seed 004, Figs. 7-8)."""
     (target, per_phase), *_ = results["sensor_ablation"].items()
     phases = [p for p in _PHASES if p in per_phase]
-    fig = Figure(figsize=(5.5 * len(phases), 4.2), layout="constrained")
+    fig = Figure(figsize=(max(7.0, 5.5 * len(phases)), 4.2), layout="constrained")
     axes = fig.subplots(1, len(phases), squeeze=False)
     for ax, phase in zip(axes[0], phases, strict=True):
         groups = list(per_phase[phase])
