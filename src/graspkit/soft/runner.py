@@ -81,7 +81,7 @@ class SoftConfig:
         swing_period_s: Period of one swing in [s] (assumed: "rapidly").
         wrist_speed_deg_s: Top speed of the wrist servo in [deg/s] (assumed: a fast digital
             servo's ~0.045 s per 60 degrees, chosen so the lifted grasps' stability rate
-            lands near seed 004's 66.26 %, sec. VII-A); the swings are steps at this
+            lands near seed 004's 66.26 %, sec. VI); the swings are steps at this
             speed, not sine waves.
         settle_s: Pause after the lift and after the swings before checking, in [s] (assumed).
         release_s: Open and drop, in [s] (assumed).
