@@ -148,10 +148,14 @@ def test_ablation_table_compares_with_all_sensors_and_paper_numbers_when_given(r
     assert table["pressure"]["SL vs all"] == f"{gap:+.1f}"
     assert table["magnetometer"]["paper, sec. VII-F (no numbers)"].startswith("no meaningful")
     assert "SL paper" not in table["pressure"]  # the paper prints no numbers for Figs. 7-8
+    caption = str(table_titled(study_tables(results), "Single sensor").caption)
+    assert "Δ" not in caption  # no Δ column to explain
 
     paper = paper_reference()
     paper["sensor_ablation"] = {"success": {"SL": {"pressure": {"mean": 0.5, "std": 0.1}}}}
-    table = rows(table_titled(study_tables(results, paper), "Single sensor"))
+    with_numbers = table_titled(study_tables(results, paper), "Single sensor")
+    assert "Δ = ours − paper" in str(with_numbers.caption)
+    table = rows(with_numbers)
     assert table["pressure"]["SL paper"] == "50.0 ± 10.0"
     assert table["pressure"]["SL Δ"] == f"{100 * (cell['pressure']['mean'] - 0.5):+.1f}"
     assert table["gyroscope"]["SL paper"] == "—"

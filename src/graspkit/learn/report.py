@@ -298,7 +298,7 @@ def _ablation_table(results: Mapping[str, Any], paper: Mapping[str, Any], target
     findings = any(isinstance(ref.get(g), str) for g in groups)
     table = _table(
         title=f"Single sensor group, {target} accuracy [%] (seed 004, Figs. 7-8)",
-        caption=f"vs all = group − all sensors, ours [pp]. {_DELTA_NOTE}",
+        caption="vs all = group − all sensors, ours [pp]" + (f". {_DELTA_NOTE}" if numeric else ""),
     )
     _column(table, "sensor group")
     for phase in phases:
