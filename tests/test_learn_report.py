@@ -141,15 +141,15 @@ def test_rates_location_and_novel_objects_beside_the_paper(results):
 
 
 def test_ablation_table_compares_with_all_sensors_and_paper_numbers_when_given(results):
-    table = rows(table_titled(study_tables(results), "Single sensor"))
+    findings_only = table_titled(study_tables(results), "Single sensor")
+    assert "Δ" not in str(findings_only.caption)  # no Δ column to explain
+    table = rows(findings_only)
     assert list(table) == [*SENSOR_GROUPS, "all"]
     cell = results["sensor_ablation"]["success"]["SL"]
     gap = 100 * (cell["pressure"]["mean"] - cell["all"]["mean"])
     assert table["pressure"]["SL vs all"] == f"{gap:+.1f}"
     assert table["magnetometer"]["paper, sec. VII-F (no numbers)"].startswith("no meaningful")
     assert "SL paper" not in table["pressure"]  # the paper prints no numbers for Figs. 7-8
-    caption = str(table_titled(study_tables(results), "Single sensor").caption)
-    assert "Δ" not in caption  # no Δ column to explain
 
     paper = paper_reference()
     paper["sensor_ablation"] = {"success": {"SL": {"pressure": {"mean": 0.5, "std": 0.1}}}}
