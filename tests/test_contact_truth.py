@@ -5,19 +5,20 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from graspkit.control.command import JAW, DriveMode, GripCommand
+from graspkit.episode import EpisodeSetup
 from graspkit.world.backend import MujocoWorld
-from graspkit.world.scene import build_scene_xml
 
 
 def test_contact_sensor_equals_summed_contact_forces(catalog, rig):
     obj = catalog["wooden_block"]  # a box: several contacts per pad
-    world = MujocoWorld(build_scene_xml(rig.gripper, obj))
+    episode = rig.build(EpisodeSetup(rig, obj, rig.controller("open-loop", 3.0)))
+    world = MujocoWorld(episode.scene)
     m, d = world.model, world.data
     grasp_z = obj.half_height_m + rig.gripper.wrist_to_pad_m + 0.003
-    target = world.mount_start_m.copy()
-    target[2] = grasp_z
-    world.set_mount_target(target, 0.0)
-    world.set_motor_force(3.0)
+    start_z = float(m.body("mount").pos[2])
+    d.ctrl[world.drives["mount"].control_index("z")] = grasp_z - start_z
+    world.drives[JAW].command(GripCommand(DriveMode.FORCE, 3.0))
     for _ in range(1500):
         world.step()
     mujoco.mj_forward(m, d)

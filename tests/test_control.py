@@ -6,10 +6,9 @@ import numpy as np
 import pytest
 
 from graspkit.control.base import Observation
-from graspkit.control.command import DriveMode
+from graspkit.control.command import JAW, DriveMode
 from graspkit.control.pid import IncrementalPid, PidGains, PidVariant
-from graspkit.episode import Phase
-from graspkit.episode.routine import PHASE_CODES
+from graspkit.episode import PHASE_CODES, Phase
 from graspkit.errors import InvalidValueError
 
 
@@ -27,8 +26,8 @@ def test_incremental_pid_equals_the_positional_sum(variant):
     errors = 2.0 - forces
     ki = gains.ki if "I" in variant else 0.0
     kd = gains.kd if "D" in variant else 0.0
-    outputs = [pid.reset(observe(forces[0]))]
-    outputs += [pid.update(observe(f)) for f in forces[1:]]
+    outputs = [pid.reset(observe(forces[0]))[JAW]]
+    outputs += [pid.update(observe(f))[JAW] for f in forces[1:]]
     previous = np.r_[0.0, errors[:-1]]
     positional = (
         gains.kp * errors
@@ -41,7 +40,7 @@ def test_incremental_pid_equals_the_positional_sum(variant):
 
 def test_pid_output_is_clamped_to_the_motor_speed():
     pid = IncrementalPid(10.0, PidGains(max_speed_rad_s=2.0))
-    values = [pid.update(observe(0.0)).value for _ in range(50)]
+    values = [pid.update(observe(0.0))[JAW].value for _ in range(50)]
     assert max(values) == pytest.approx(2.0)
 
 
@@ -67,4 +66,4 @@ def test_open_loop_ignores_the_sensors(episode):
     result = episode("tomato", "open-loop", 3.0)
     controlled = result.phase >= PHASE_CODES[Phase.SQUEEZE]
     controlled &= result.phase != PHASE_CODES[Phase.RELEASE]
-    assert np.all(result.cmd_value[controlled] == 3.0)
+    assert np.all(result.commands[JAW].values[controlled, 0] == 3.0)

@@ -8,15 +8,19 @@ import pytest
 
 from graspkit.control.command import DriveMode, GripCommand
 from graspkit.errors import InvalidValueError
-from graspkit.world.drive import JawDrive
-from graspkit.world.gripper import ParallelGripperSpec
+from graspkit.mechanics import JawDrive
+from graspkit.world.grippers import ParallelGripperSpec
 
 GRIPPER = ParallelGripperSpec()
 DT = 0.002
 
 
+def make_drive() -> JawDrive:
+    return JawDrive(GRIPPER.drive, GRIPPER.stroke_per_jaw_m, GRIPPER.max_opening_m, DT)
+
+
 def test_force_mode_passes_through_and_saturates():
-    drive = JawDrive(GRIPPER, DT)
+    drive = make_drive()
     drive.set_command(GripCommand(DriveMode.FORCE, 2.5), 0.0)
     assert drive.motor_force(0.01, 0.0) == 2.5
     drive.set_command(GripCommand(DriveMode.FORCE, 99.0), 0.0)
@@ -26,7 +30,7 @@ def test_force_mode_passes_through_and_saturates():
 def test_motor_speed_integrates_seed001_jaw_kinematics():
     """Set-point speed is omega L2 cos(theta) with x = L2 (sin theta - sin theta_open)."""
     spec = GRIPPER.drive
-    drive = JawDrive(GRIPPER, DT)
+    drive = make_drive()
     drive.set_command(GripCommand(DriveMode.MOTOR_SPEED, 0.5), 0.0)
     x = 0.0
     for _ in range(200):
@@ -38,7 +42,7 @@ def test_motor_speed_integrates_seed001_jaw_kinematics():
 
 
 def test_blocked_jaw_presses_up_to_the_motor_limit():
-    drive = JawDrive(GRIPPER, DT)
+    drive = make_drive()
     drive.set_command(GripCommand(DriveMode.MOTOR_SPEED, 3.0), 0.02)
     forces = [drive.motor_force(0.02, 0.0) for _ in range(500)]  # jaw never moves
     assert forces[-1] == pytest.approx(GRIPPER.drive.max_force_n)
@@ -48,7 +52,7 @@ def test_blocked_jaw_presses_up_to_the_motor_limit():
 
 
 def test_width_mode_sets_the_jaw_position():
-    drive = JawDrive(GRIPPER, DT)
+    drive = make_drive()
     drive.set_command(GripCommand(DriveMode.WIDTH, 0.05), 0.0)
     assert drive.target_m == pytest.approx((GRIPPER.max_opening_m - 0.05) / 2)
 

@@ -6,11 +6,10 @@ import numpy as np
 import pytest
 
 from graspkit.control.base import Observation
-from graspkit.control.command import DriveMode, GripCommand
-from graspkit.episode import EpisodeConfig, EpisodeSetup, Phase, run_episode
+from graspkit.control.command import JAW, Commands, DriveMode, GripCommand
+from graspkit.episode import PHASE_CODES, EpisodeConfig, EpisodeSetup, Phase, run_episode
 from graspkit.episode.min_force import find_min_force
-from graspkit.episode.routine import PHASE_CODES
-from graspkit.world.flesh import flesh_chain
+from graspkit.mechanics import flesh_chain
 
 # Three objects of different mass and friction: 143 g / 0.351, 75 g / 0.6, 520 g / 0.3.
 COULOMB_OBJECTS = ("tomato", "wooden_block", "plastic_bottle_filled")
@@ -58,19 +57,18 @@ class SqueezeThenHoldPosition:
     """Close at a set motor speed until the grip reads ``target_n``, then hold the jaws still."""
 
     name = "squeeze-then-hold"
-    mode = DriveMode.MOTOR_SPEED
     period_s = 0.01
 
     def __init__(self, target_n: float) -> None:
         self.target_n = target_n
         self.holding = False
 
-    def reset(self, obs: Observation) -> GripCommand:
+    def reset(self, obs: Observation) -> Commands:
         return self.update(obs)
 
-    def update(self, obs: Observation) -> GripCommand:
+    def update(self, obs: Observation) -> Commands:
         self.holding = self.holding or obs.grip_force_n >= self.target_n
-        return GripCommand(DriveMode.MOTOR_SPEED, 0.0 if self.holding else 0.3)
+        return {JAW: GripCommand(DriveMode.MOTOR_SPEED, 0.0 if self.holding else 0.3)}
 
     def describe(self) -> dict[str, object]:
         return {"name": self.name, "target_n": self.target_n}
@@ -88,7 +86,7 @@ def relaxation(catalog, rig, name: str) -> tuple[np.ndarray, np.ndarray]:
     )
     result = run_episode(setup)
     squeeze = rows(result, Phase.SQUEEZE)
-    target = result.drive_target_m[squeeze]
+    target = result.drives["jaw.target_m"][squeeze]
     still = squeeze[np.argmax(np.abs(np.diff(target, append=target[-1])) < 1e-12)]
     span = squeeze[squeeze >= still + 50]  # 0.1 s after the jaws stop
     force = result.truth_column("pad_l_force_n")[span]
@@ -98,7 +96,7 @@ def relaxation(catalog, rig, name: str) -> tuple[np.ndarray, np.ndarray]:
 def test_tomato_force_relaxes_like_a_standard_linear_solid(catalog, rig):
     """Held jaw position: F(t)/F(0) = r + (1 - r) exp(-t/tau), r and tau from the flesh chain."""
     t, force = relaxation(catalog, rig, "tomato")
-    chain = flesh_chain(rig.gripper, catalog["tomato"])
+    chain = flesh_chain(rig.gripper.pad_stiffness_n_per_m, catalog["tomato"])
     r = chain.relaxed_n_per_m / chain.k_a_n_per_m
     predicted = r + (1 - r) * np.exp(-t / chain.relaxation_s)
     measured = force / force[0]

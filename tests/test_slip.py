@@ -63,7 +63,7 @@ def drive(sensor: SlipSensor, normal, tangential, speed, seed: int = 0) -> np.nd
     sensor.reset({"friction": 0.6, "surface": "wood", "object_half_width_m": 0.0})
     out = []
     for n, ft, v in zip(normal, tangential, speed, strict=True):
-        out.append(sensor.sample(np.array([n, ft, 0.0, v, 0.0, 0.0, 0.0]), rng)[1])
+        out.append(sensor.sample(np.array([n, ft, 0.0, v, 0.0, 0.0, 0.0]), rng)[1][0])
     return np.array(out)
 
 

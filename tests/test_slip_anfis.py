@@ -11,8 +11,9 @@ import pytest
 from typer.testing import CliRunner
 
 from graspkit.cli import app
+from graspkit.control.command import JAW
 from graspkit.control.slip_anfis import SlipAnfisController
-from graspkit.episode.routine import PHASE_CODES, Phase
+from graspkit.episode.phases import PHASE_CODES, Phase
 from graspkit.experiments.slip_anfis import trials
 from graspkit.experiments.slip_anfis.pull import pull_block
 from graspkit.rigs import RIGS
@@ -81,7 +82,7 @@ def test_sensor_fault_holds_the_last_safe_command(kind):
     codes = list(SensorHealth)
     assert codes[int(health[-1])] is not SensorHealth.OK
     controlled = faulted[r.phase[faulted] != PHASE_CODES[Phase.RELEASE]]
-    assert np.ptp(r.cmd_value[controlled]) < 1e-9  # the width command is frozen
+    assert np.ptp(r.commands[JAW].values[controlled, 0]) < 1e-9  # the width command is frozen
     assert r.truth_column("pad_l_force_n").max() < trials.load_catalog()["tomato"].damage_force_n
 
 
@@ -95,7 +96,7 @@ def test_force_limit_is_never_passed_by_the_controller():
         force = min(10.0, 1.2 + 400.0 * (0.05 - width))
         obs = Observation(i * 1e-3, "hold", {"slip": 1.0, "jaw_width": width}, force)
         cmd = controller.reset(obs) if i == 0 else controller.update(obs)
-        width = cmd.value
+        width = cmd[JAW].value
         assert force < 3.0 + 0.5
     assert controller.steps > 0
 

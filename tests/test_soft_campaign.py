@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import shutil
@@ -9,99 +10,102 @@ import shutil
 import numpy as np
 import pytest
 
+from graspkit import api
+from graspkit.campaign import grasp_folders, run_campaign, run_grasp, summarize
+from graspkit.episode import PHASE_CODES, EpisodeSetup, Phase, run_episode
 from graspkit.errors import InvalidValueError, UnknownNameError
 from graspkit.learn import CHANNELS
-from graspkit.soft import (
-    SoftConfig,
-    SoftGripperSpec,
-    SoftPhase,
-    grasp_folders,
-    load_campaign,
-    plan_grasp,
-    run_campaign,
-    run_grasp,
-    run_soft_grasp,
-    summarize,
-)
-from graspkit.soft.campaign import LOCATION_OFFSETS_M, run_named_grasp
-from graspkit.soft.placement import campaign_objects, place
-from graspkit.soft.runner import Target
-from graspkit.soft.scene import TRAY_FLOOR_Z
-from graspkit.soft.skin import Skin
+from graspkit.rigs import RIGS
+from graspkit.soft.config import Target
+from graspkit.soft.dataset import load_campaign
+from graspkit.soft.placement import TRAY, campaign_objects, place
+from graspkit.soft.plan import LOCATION_OFFSETS_M, GraspPlan, plan_grasp
 from graspkit.trace.io import read_trace
 
-GRIPPER = SoftGripperSpec()
-
-
-def _column(name: str) -> int:
-    return CHANNELS.index(name)
+RIG = RIGS["soft-skin"]
+GRIPPER = RIG.gripper
+FLOOR = TRAY.floor_z_m
 
 
 @pytest.fixture(scope="module")
 def campaign(tmp_path_factory: pytest.TempPathFactory):
     out = tmp_path_factory.mktemp("campaign")
-    summary = run_campaign(out, grasps=6, seed=3, workers=2)
+    summary = run_campaign(RIG, out, grasps=6, seed=3, workers=2)
     return out, summary
 
 
-def _grasp(objects, target, index=0, after=None):
-    skin = Skin.build(np.random.default_rng(index))
+def _grasp(objects, target, probes=()):
+    plan = GraspPlan(0, 0, "main", objects, target, -1, True)
+    setup = EpisodeSetup(RIG, objects[0].spec, RIG.controller(), RIG.config, 0, plan=plan)
+    setup.probes = probes
+    return run_episode(setup)
 
-    def sample(truth, rng):
-        return skin.sample(truth, index, rng)
 
-    return run_soft_grasp(
-        GRIPPER, objects, target, sample, np.random.default_rng(1), SoftConfig(), after
-    )
+def _rows(result, phase: Phase) -> np.ndarray:
+    return np.flatnonzero(result.phase == PHASE_CODES[phase])
+
+
+def _cube():
+    return place(campaign_objects()["wood_cube"], 0.0, 0.0, 0.0, lying=False)
 
 
 def test_sma_opens_hot_and_the_fingers_close_cold() -> None:
     """Open at the SMA's balance, then the curl rises as the coils cool (seed 004, sec. III)."""
-    cube = place(campaign_objects()["wood_cube"], 0.0, 0.0, 0.0, lying=False)
-    grasp = _grasp([cube], Target(0.0, 0.0, 0.0, TRAY_FLOOR_Z + 0.03))
-    curl, fraction = grasp.truth["l_curl"], grasp.truth["sma_fraction"]
-    approach = grasp.phase == 0
+    grasp = _grasp([_cube()], Target(0.0, 0.0, 0.0, FLOOR + 0.03))
+    curl, fraction = grasp.truth_column("l_curl"), grasp.drives["sma.fraction"]
+    approach = _rows(grasp, Phase.APPROACH)
     np.testing.assert_allclose(curl[approach], GRIPPER.segments * GRIPPER.open_angle_rad, atol=0.02)
-    cg = np.flatnonzero(grasp.phase == list(SoftPhase).index(SoftPhase.CG))
+    cg = _rows(grasp, Phase.CLOSE)
     assert fraction[cg[0]] > 0.9 and fraction[cg[-1]] < 0.1  # 16.5 s is ~3 cooling constants
     assert curl[cg[-1]] > curl[cg[0]] + 0.2
-    assert grasp.success and grasp.stable  # a 30 mm cube centred between the fingers
+    assert grasp.labels.success and grasp.labels.stable  # a 30 mm cube centred between the fingers
 
 
 def test_skin_feels_the_object_and_gravity() -> None:
-    cube = place(campaign_objects()["wood_cube"], 0.0, 0.0, 0.0, lying=False)
-    grasp = _grasp([cube], Target(0.0, 0.0, 0.0, TRAY_FLOOR_Z + 0.03))
-    approach = grasp.segment(SoftPhase.APPROACH)
-    acc = approach[:, [_column(f"l.acc_{a}") for a in "xyz"]]
+    grasp = _grasp([_cube()], Target(0.0, 0.0, 0.0, FLOOR + 0.03))
+    column = {c: j for j, c in enumerate(grasp.channels)}
+    sampled = grasp.fresh[:, column["l.acc_x"]]
+    approach = grasp.values[_rows(grasp, Phase.APPROACH)][sampled[_rows(grasp, Phase.APPROACH)]]
+    acc = approach[:, [column[f"l.acc_{a}"] for a in "xyz"]]
     assert np.linalg.norm(acc, axis=1).mean() == pytest.approx(9.81, abs=0.6)  # bias + noise
-    mag = approach[:, [_column(f"l.mag_{a}") for a in "xyz"]]
-    # Earth's 49 uT plus the unit's hard-iron bias
-    assert np.linalg.norm(mag, axis=1).mean() == pytest.approx(49e-6, abs=20e-6)
-    pressure = [_column(f"{f}.pressure_{k}") for f in "lr" for k in range(1, 6)]
+    mag = approach[:, [column[f"l.mag_{a}"] for a in "xyz"]]
+    imu = next(s for s in grasp.sensors if s.name == "l.imu")
+    # Earth's 49 uT once the unit's own hard-iron bias is taken off (noise 0.6 uT rms)
+    earth = np.linalg.norm(mag - imu.bias_si[6:9], axis=1)  # type: ignore[attr-defined]
+    assert earth.mean() == pytest.approx(49e-6, abs=1e-6)
+    pressure = [column[f"{f}.pressure_{k}"] for f in "lr" for k in range(1, 6)]
     idle = approach[:, pressure].max()
-    held = grasp.segment(SoftPhase.SL)[:, pressure].max(axis=0)
+    held = grasp.values[_rows(grasp, Phase.SMALL_LIFT)][:, pressure].max(axis=0)
     assert held.max() > idle + 5.0  # [kPa]: a gauge under the cube
+    assert grasp.labels.contact and grasp.labels.peak_force_n > 0.05
 
 
 def test_closing_on_nothing_is_a_failure_from_the_forces() -> None:
-    """The target misses the object: nothing is lifted and no gauge sees the object."""
+    """The target misses the object: nothing is lifted and the fingers never touch it."""
     cube = place(campaign_objects()["wood_cube"], 0.08, 0.04, 0.0, lying=False)
-    grasp = _grasp([cube], Target(-0.08, -0.04, 0.0, TRAY_FLOOR_Z + 0.01))
-    assert not grasp.success and not grasp.stable
-    assert np.ptp(grasp.truth["object_z"]) < 1e-3
+    grasp = _grasp([cube], Target(-0.08, -0.04, 0.0, FLOOR + 0.01))
+    assert not grasp.labels.success and not grasp.labels.stable and not grasp.labels.contact
+    assert np.ptp(grasp.truth_column("object_pos_z")) < 1e-3
 
 
-def test_live_hook_sees_cg_and_sl_before_the_lift() -> None:
-    seen: dict[str, object] = {}
+@dataclasses.dataclass(frozen=True)
+class _Shapes:
+    name: str = "shapes"
+    after: Phase = Phase.SMALL_LIFT
 
-    def after(cg: np.ndarray, sl: np.ndarray) -> dict[str, object]:
-        seen["shapes"] = (cg.shape, sl.shape)
-        return {"success": True}
+    def __call__(self, recorded) -> dict[str, object]:  # type: ignore[no-untyped-def]
+        return {
+            p: list(recorded.recorded(phase, CHANNELS).shape)
+            for p, phase in (("CG", Phase.CLOSE), ("SL", Phase.SMALL_LIFT), ("lift", Phase.LIFT))
+        }
 
-    cube = place(campaign_objects()["wood_cube"], 0.0, 0.0, 0.0, lying=False)
-    grasp = _grasp([cube], Target(0.0, 0.0, 0.0, TRAY_FLOOR_Z + 0.03), after=after)
-    assert seen["shapes"] == ((495, 28), (45, 28))
-    assert grasp.prediction == {"success": True}
+
+def test_a_probe_sees_cg_and_sl_before_the_lift() -> None:
+    grasp = _grasp([_cube()], Target(0.0, 0.0, 0.0, FLOOR + 0.03), probes=(_Shapes(),))
+    shapes = grasp.probes["shapes"]
+    assert abs(shapes["CG"][0] - 495) <= 1 and abs(shapes["SL"][0] - 45) <= 1  # 30 Hz
+    assert shapes["CG"][1] == shapes["SL"][1] == 28
+    assert shapes["lift"] == [0, 28]  # the lift has not begun
 
 
 def test_candidates_come_from_the_height_map() -> None:
@@ -119,15 +123,23 @@ def test_campaign_writes_one_trace_per_grasp(campaign) -> None:
     folders = grasp_folders(out)
     assert [p.name for p in folders] == [f"{i:05d}" for i in range(6)]
     trace = read_trace(folders[0])
-    assert trace.meta["rig"]["name"] == "soft-skin"
-    assert trace.meta["labels"].keys() == {"success", "stable"}
+    assert trace.meta["rig"]["name"] == "soft-skin" and trace.meta["format"] == "graspkit-trace/2"
+    assert {"success", "stable", "contact", "peak_force_n"} <= set(trace.meta["labels"])
     assert {f"{c}.value" for c in CHANNELS} <= set(trace.table.column_names)
+    assert trace.meta["record_hz"] == 30.0
+    assert trace.table.num_rows == pytest.approx(trace.meta["rows"])
     assert summary.grasps == 6
     saved = json.loads((out / "campaign.json").read_text())
     assert saved["paper"]["success_rate"] == pytest.approx(0.509)
     # One gripper for the whole campaign: every grasp reads through the same skin unit.
-    units = {json.dumps(read_trace(f).meta["skin"]["units"]) for f in folders}
+    units = set()
+    for folder in folders:
+        sensors = read_trace(folder).meta["sensors"]
+        unit = {n: {k: v for k, v in s.items() if k != "grasps_done"} for n, s in sensors.items()}
+        units.add(json.dumps(unit, sort_keys=True))
     assert len(units) == 1
+    wear = [read_trace(f).meta["sensors"]["l.pressure"]["grasps_done"] for f in folders]
+    assert wear == list(range(6))
 
 
 def test_campaign_resumes_without_loss_or_duplicates(campaign, tmp_path) -> None:
@@ -138,7 +150,7 @@ def test_campaign_resumes_without_loss_or_duplicates(campaign, tmp_path) -> None
     shutil.rmtree(grasp_folders(copy)[2])  # a run killed before this grasp was written
     (copy / "grasps" / ".00003.partial.tmp").mkdir()  # and one killed mid-write
     calls: list[int] = []
-    summary = run_campaign(copy, grasps=7, seed=3, workers=1, progress=lambda n, t: calls.append(n))
+    summary = run_campaign(RIG, copy, 7, seed=3, workers=1, progress=lambda n, t: calls.append(n))
     assert calls[0] == 5  # five grasps were already there
     assert sum(calls) == 7
     names = [p.name for p in grasp_folders(copy)]
@@ -152,21 +164,24 @@ def test_campaign_resumes_without_loss_or_duplicates(campaign, tmp_path) -> None
     assert summary.grasps == 7
 
 
-def test_campaign_refuses_another_seed_in_its_folder(campaign) -> None:
+def test_campaign_refuses_other_settings_in_its_folder(campaign) -> None:
     out, _ = campaign
-    with pytest.raises(InvalidValueError, match="campaign folder"):
-        run_campaign(out, grasps=6, seed=4, workers=1)
+    with pytest.raises(InvalidValueError, match=r"campaign folder.*seed"):
+        run_campaign(RIG, out, 6, seed=4, workers=1)
     with pytest.raises(InvalidValueError, match="study"):
-        run_campaign(out, grasps=6, seed=3, study="wrist")
+        run_campaign(RIG, out, 6, seed=3, study="wrist")
     with pytest.raises(InvalidValueError, match="workers"):
-        run_campaign(out, grasps=6, seed=3, workers=0)
+        run_campaign(RIG, out, 6, seed=3, workers=0)
+    changed = dataclasses.replace(RIG, config=dataclasses.replace(RIG.config, swing_deg=12.0))
+    with pytest.raises(InvalidValueError, match="config"):
+        run_campaign(changed, out, 6, seed=3, workers=1)
 
 
 def test_campaign_loads_as_a_learning_data_set(campaign) -> None:
     out, summary = campaign
     data = load_campaign(out)
     assert data.cg.shape == (6, 495, 28) and data.sl.shape == (6, 45, 28)
-    assert data.channels == CHANNELS
+    assert data.channels == CHANNELS and data.sample_rate_hz == 30.0
     assert data.success.mean() == pytest.approx(summarize(out).success_rate)
     assert summary.per_object and sum(v["grasps"] for v in summary.per_object.values()) == 6
     assert np.isfinite(data.cg).all()
@@ -184,16 +199,17 @@ def test_location_study_grasps_the_bar_at_five_places() -> None:
 
 def test_the_bar_is_lifted_from_its_middle(tmp_path) -> None:
     """The fingers close across the bar, not along it (80 mm would not fit the opening)."""
-    summary = run_grasp(2, 0, tmp_path, "location")
-    assert summary["location"] == 2 and summary["success"]
+    summary = run_grasp(RIG, 2, 0, tmp_path, "location", None)
+    assert summary["success"]
+    assert read_trace(grasp_folders(tmp_path)[0]).meta["plan"]["location"] == 2
 
 
 def test_named_grasp_writes_a_figure(tmp_path) -> None:
-    _, folder = run_named_grasp("lip_balm", 0, tmp_path)
-    assert (folder / "figure.png").read_bytes()[:4] == b"\x89PNG"
-    assert read_trace(folder).meta["object"]["name"] == "lip_balm"
+    report = api.grasp_report("lip_balm", tmp_path, rig="soft-skin", snapshot=False)
+    assert (report.folder / "figure.png").read_bytes()[:4] == b"\x89PNG"
+    assert read_trace(report.folder).meta["object"]["name"] == "lip_balm"
     with pytest.raises(UnknownNameError, match="pear"):
-        run_named_grasp("pear", 0, tmp_path)
+        api.grasp("pear", "soft-skin")
 
 
 def test_live_prediction_is_written_to_the_trace(tmp_path) -> None:
@@ -204,9 +220,9 @@ def test_live_prediction_is_written_to_the_trace(tmp_path) -> None:
     synthetic = make_synthetic(60, seed=0, t_cg=495, t_sl=45)
     model = train_predictor(synthetic, "FFNN", "SL", 0, Training(max_epochs=3))
     path = model.save(tmp_path / "predictor")
-    summary = run_campaign(tmp_path / "live", grasps=2, seed=5, workers=1, predictor=path)
+    summary = run_campaign(RIG, tmp_path / "live", 2, seed=5, workers=1, predictor=path)
     for folder in grasp_folders(tmp_path / "live"):
-        prediction = read_trace(folder).meta["prediction"]
+        prediction = read_trace(folder).meta["probes"]["prediction"]
         assert prediction["model"] == "FFNN" and prediction["phase"] == "SL"
         assert 0.0 <= prediction["success_probability"] <= 1.0
         assert prediction["predictor"] == str(path.resolve())

@@ -9,8 +9,7 @@ import numpy as np
 import pytest
 
 from graspkit.errors import InvalidValueError
-from graspkit.soft.heightmap import (
-    DepthCamera,
+from graspkit.perception import (
     GraspCandidate,
     HeightMap,
     accepts,
@@ -19,6 +18,8 @@ from graspkit.soft.heightmap import (
     pattern_points,
     sample_candidates,
 )
+from graspkit.sensors import DepthCamera
+from graspkit.world.camera import depth_points
 
 TRAY_Z = 0.02  # top of the tray box
 # (name, centre x, centre y, top height above the tray) of each object in SCENE
@@ -54,7 +55,7 @@ def camera() -> DepthCamera:
 def hmap(scene, camera: DepthCamera) -> HeightMap:
     model, data = scene
     arm = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "arm")
-    points = camera.points(model, data, np.random.default_rng(0), exclude_body=arm)
+    points = depth_points(camera, model, data, np.random.default_rng(0), exclude_body=arm)
     return height_map(points, (0.0, 0.0), TRAY_Z)
 
 
@@ -75,12 +76,12 @@ def test_camera_rays_cover_the_field_of_view(camera: DepthCamera) -> None:
 def test_points_lie_on_the_surfaces(scene, camera: DepthCamera) -> None:
     model, data = scene
     arm = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "arm")
-    points = camera.points(model, data, np.random.default_rng(1), exclude_body=arm)
+    points = depth_points(camera, model, data, np.random.default_rng(1), exclude_body=arm)
     assert 0 < len(points) < 424 * 240  # rays past the tray miss and are dropped
     on_tray = (np.abs(points[:, 0]) < 0.02) & (np.abs(points[:, 1]) < 0.02)
     std = float(camera.depth_std_m(0.6))
     assert np.abs(points[on_tray, 2] - TRAY_Z).max() < 5 * std + 0.001
-    blocked = camera.points(model, data, np.random.default_rng(1))  # the arm in the way
+    blocked = depth_points(camera, model, data, np.random.default_rng(1))  # the arm in the way
     assert np.abs(blocked[:, 2] - 0.305).max() < 0.01
 
 

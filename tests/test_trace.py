@@ -11,6 +11,7 @@ import pytest
 
 from graspkit.report import write_episode
 from graspkit.trace import (
+    FORMAT,
     META_FILE,
     TRACE_FILE,
     episode_meta,
@@ -44,9 +45,10 @@ def test_table_has_time_phase_sensors_command_truth(tomato_pid):
         "fsr_l.counts",
         "fsr_l.value",
         "fsr_l.fresh",
-        "cmd.mode",
-        "cmd.value",
-        "drive.force_n",
+        "cmd.jaw.mode",
+        "cmd.jaw.value",
+        "drive.jaw.force_n",
+        "drive.jaw.target_m",
         "damaged",
         "truth.pad_l_force_n",
         "truth.object_pos_z",
@@ -96,11 +98,17 @@ def test_failed_write_leaves_nothing(tmp_path: Path):
 
 
 def test_rewrite_replaces_whole(tmp_path: Path):
-    write_folder(tmp_path / "e", pa.table({"x": [1]}), {"v": 1})
-    write_folder(tmp_path / "e", pa.table({"x": [2, 3]}), {"v": 2})
+    write_folder(tmp_path / "e", pa.table({"x": [1]}), {"format": FORMAT, "v": 1})
+    write_folder(tmp_path / "e", pa.table({"x": [2, 3]}), {"format": FORMAT, "v": 2})
     trace = read_trace(tmp_path / "e")
-    assert trace.meta == {"v": 2} and trace.table.num_rows == 2
+    assert trace.meta == {"format": FORMAT, "v": 2} and trace.table.num_rows == 2
     assert sorted(p.name for p in tmp_path.iterdir()) == ["e"]
+
+
+def test_unknown_format_is_refused(tmp_path: Path):
+    write_folder(tmp_path / "e", pa.table({"x": [1]}), {"format": "graspkit-trace/9"})
+    with pytest.raises(Exception, match="format 'graspkit-trace/9' is not one"):
+        read_trace(tmp_path / "e")
 
 
 def test_incomplete_folder_is_not_a_trace(tmp_path: Path):

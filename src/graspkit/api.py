@@ -1,23 +1,48 @@
-"""One-call entry points behind the CLI: resolve names and overrides, run, return results."""
+"""One call per command behind the CLI: resolve names and overrides through the rig, validate
+before anything runs, run, and return what the CLI prints.
+
+Heavy modules (the simulator, PyArrow, PyTorch, scikit-learn, matplotlib) are imported inside
+the calls that use them, so listing objects and rigs stays fast.
+"""
 
 from __future__ import annotations
 
 import dataclasses
 import math
 import typing
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from graspkit.catalog import ObjectSpec, load_catalog, override_object
-from graspkit.episode.config import EpisodeConfig
-from graspkit.episode.min_force import MinForceResult, find_min_force
-from graspkit.episode.runner import EpisodeResult, EpisodeSetup, run_episode
-from graspkit.errors import InvalidValueError, UnknownNameError
-from graspkit.rigs import RIGS, Rig
+from graspkit.catalog import ObjectSpec, override_object
+from graspkit.errors import GraspkitError, InvalidValueError, UnknownNameError
 
-__all__ = ["Overrides", "grasp", "min_force", "parse_overrides", "resolve_object"]
+if TYPE_CHECKING:
+    from graspkit.campaign.summary import CampaignSummary
+    from graspkit.episode.min_force import MinForceResult
+    from graspkit.episode.runner import EpisodeResult
+    from graspkit.rigs import Rig
+
+__all__ = [
+    "GraspReport",
+    "Overrides",
+    "dataset",
+    "episode_config",
+    "grasp",
+    "grasp_report",
+    "learn",
+    "min_force",
+    "names",
+    "object_rows",
+    "parse_overrides",
+    "require",
+    "resolve_object",
+    "rig_rows",
+    "train_predictor",
+]
+
+Progress = Callable[[int, int], None]
 
 
 @dataclass(frozen=True)
@@ -26,7 +51,7 @@ class Overrides:
 
     Attributes:
         object: Object fields (``mass_kg=0.2`` or ``object.mass_kg=0.2``).
-        episode: ``EpisodeConfig`` fields (``episode.hold_s=3``).
+        episode: Routine config fields (``episode.hold_s=3``).
         controller: Controller options (``controller.variant=PI``).
     """
 
@@ -35,13 +60,31 @@ class Overrides:
     controller: Mapping[str, str]
 
 
-def parse_overrides(assignments: Iterable[str]) -> Overrides:
+def require(rig_name: str, command: str) -> Rig:
+    """The rig of that name, if it supports the command.
+
+    Raises:
+        UnknownNameError: No such rig, or one that does not support the command (the message
+            lists those that do).
+    """
+    from graspkit.rigs import RIGS
+
+    rig = RIGS[rig_name]
+    if command not in rig.supports.commands:
+        able = [name for name, r in RIGS.items() if command in r.supports.commands]
+        raise UnknownNameError("rig", rig_name, able, f"for {command!r}")
+    return rig
+
+
+def parse_overrides(assignments: Iterable[str], rig: Rig | None = None) -> Overrides:
     """Split ``FIELD=VALUE`` strings by prefix: none or ``object.``, ``episode.``, ``controller.``.
 
     Raises:
         InvalidValueError: An assignment without ``=``.
+        UnknownNameError: A prefix the rig does not take.
     """
     groups: dict[str, dict[str, str]] = {"object": {}, "episode": {}, "controller": {}}
+    allowed = set(groups) if rig is None else set(rig.supports.set_prefixes)
     for text in assignments:
         key, sep, value = text.partition("=")
         if not sep or not key:
@@ -51,32 +94,30 @@ def parse_overrides(assignments: Iterable[str]) -> Overrides:
         prefix, dot, name = key.partition(".")
         if not dot:
             prefix, name = "object", key
-        if prefix not in groups:
-            raise UnknownNameError("--set prefix", prefix, groups)
+        if prefix not in allowed:
+            where = "" if rig is None else f"for rig {rig.name!r}"
+            raise UnknownNameError("--set prefix", prefix, allowed, where)
         groups[prefix][name] = value
     return Overrides(groups["object"], groups["episode"], groups["controller"])
 
 
 def resolve_object(
-    name: str, catalog: str | Path | None, overrides: Mapping[str, str]
+    rig: Rig, name: str, catalog: str | Path | None, overrides: Mapping[str, str]
 ) -> ObjectSpec:
-    """Look an object up in the catalog (plus a user file) and apply field overrides."""
-    spec = load_catalog(catalog)[name]
+    """Look an object up in the rig's catalog (plus a user file) and apply field overrides."""
+    spec = rig.catalog(catalog)[name]
     return override_object(spec, overrides) if overrides else spec
 
 
-def episode_config(
-    overrides: Mapping[str, str], base: EpisodeConfig | None = None
-) -> EpisodeConfig:
-    """A routine (the default, or ``base``) with ``episode.`` overrides applied.
+def episode_config(overrides: Mapping[str, str], base: Any) -> Any:
+    """A routine config (a frozen dataclass) with ``episode.`` overrides applied.
 
     Raises:
-        UnknownNameError: A field ``EpisodeConfig`` does not have.
+        UnknownNameError: A field the config does not have.
         InvalidValueError: A value that does not parse or is out of range.
     """
-    config = base or EpisodeConfig()
-    fields = {f.name: f for f in dataclasses.fields(config)}
-    hints = typing.get_type_hints(EpisodeConfig)
+    fields = {f.name: f for f in dataclasses.fields(base)}
+    hints = typing.get_type_hints(type(base))
     changes: dict[str, Any] = {}
     for key, raw in overrides.items():
         if key not in fields:
@@ -84,12 +125,34 @@ def episode_config(
         kind = hints[key]
         try:
             value = kind(raw)
-        except ValueError:
+        except (TypeError, ValueError):
             raise InvalidValueError(f"episode.{key}", raw, f"a {kind.__name__}") from None
         if isinstance(value, float) and math.isnan(value):
             raise InvalidValueError(f"episode.{key}", raw, "a number")
         changes[key] = value
-    return dataclasses.replace(config, **changes)
+    return dataclasses.replace(base, **changes)
+
+
+def object_rows(catalog: str | Path | None = None, rig: str | None = None) -> list[dict[str, Any]]:
+    """Every object of the catalog (a rig's, or the built-in one), every field, Coulomb force."""
+    from graspkit.catalog import load_catalog
+
+    if rig is None:
+        objects = load_catalog(catalog)
+    else:
+        from graspkit.rigs import RIGS
+
+        objects = RIGS[rig].catalog(catalog)
+    return [
+        {**spec.to_dict(), "coulomb_force_n": spec.coulomb_force_n} for spec in objects.values()
+    ]
+
+
+def rig_rows() -> list[dict[str, object]]:
+    """Every rig as it describes itself."""
+    from graspkit.rigs import RIGS
+
+    return [rig.describe() for rig in RIGS.values()]
 
 
 def grasp(
@@ -102,12 +165,53 @@ def grasp(
     assignments: Iterable[str] = (),
 ) -> EpisodeResult:
     """Run one grasp episode by name. Everything is validated before the physics starts."""
-    the_rig: Rig = RIGS[rig]
-    overrides = parse_overrides(assignments)
-    obj = resolve_object(object_name, catalog, overrides.object)
+    from graspkit.episode.runner import EpisodeSetup, run_episode
+
+    the_rig = require(rig, "grasp")
+    _check_seed(seed)
+    overrides = parse_overrides(assignments, the_rig)
+    obj = resolve_object(the_rig, object_name, catalog, overrides.object)
     config = episode_config(overrides.episode, the_rig.config)
     ctrl = the_rig.controller(controller, force_n, overrides.controller, obj.damage_force_n)
     return run_episode(EpisodeSetup(the_rig, obj, ctrl, config, seed))
+
+
+@dataclass(frozen=True)
+class GraspReport:
+    """A grasp and its report folder."""
+
+    result: EpisodeResult
+    folder: Path
+
+    def summary(self) -> dict[str, object]:
+        """Object, rig, controller, seed, labels and folder."""
+        s = self.result.setup
+        return {
+            "object": s.obj.name,
+            "rig": s.rig.name,
+            "controller": s.controller.name,
+            "seed": s.seed,
+            **self.result.labels.to_dict(),
+            "folder": str(self.folder),
+        }
+
+
+def grasp_report(
+    object_name: str,
+    out: str | Path,
+    rig: str = "parallel",
+    controller: str | None = None,
+    force_n: float | None = None,
+    seed: int = 0,
+    catalog: str | Path | None = None,
+    assignments: Iterable[str] = (),
+    snapshot: bool = True,
+) -> GraspReport:
+    """:func:`grasp`, then its folder: trace, metadata, figure and snapshot under ``out``."""
+    from graspkit.report.folder import write_episode
+
+    result = grasp(object_name, rig, controller, force_n, seed, catalog, assignments)
+    return GraspReport(result, write_episode(result, out, snapshot=snapshot))
 
 
 def min_force(
@@ -119,12 +223,121 @@ def min_force(
     start_n: float | None = None,
 ) -> MinForceResult:
     """Run the minimum-grip-force search of seed 003 on one object."""
-    the_rig: Rig = RIGS[rig]
-    overrides = parse_overrides(assignments)
+    from graspkit.episode.min_force import find_min_force
+    from graspkit.rigs.jaw import JawRig
+
+    the_rig = require(rig, "min-force")
+    if not isinstance(the_rig, JawRig):
+        raise GraspkitError(f"rig {rig!r} has no force set-point for a minimum-force search")
+    _check_seed(seed)
+    overrides = parse_overrides(assignments, the_rig)
     if overrides.controller:
         raise UnknownNameError(
             "option", next(iter(overrides.controller)), (), "of the minimum-force search"
         )
-    obj = resolve_object(object_name, catalog, overrides.object)
+    obj = resolve_object(the_rig, object_name, catalog, overrides.object)
     config = episode_config(overrides.episode, the_rig.config)
     return find_min_force(the_rig, obj, config, seed, start_n)
+
+
+def dataset(
+    rig: str,
+    out: str | Path,
+    grasps: int,
+    seed: int = 0,
+    workers: int | None = None,
+    study: str = "main",
+    progress: Progress | None = None,
+    predictor: str | Path | None = None,
+) -> CampaignSummary:
+    """Record (or resume) a campaign of the rig into ``out``."""
+    from graspkit.campaign.runner import CampaignRig, run_campaign
+
+    the_rig = require(rig, "dataset")
+    if not isinstance(the_rig, CampaignRig):
+        raise GraspkitError(f"rig {rig!r} lists 'dataset' but records no campaigns")
+    return run_campaign(the_rig, out, grasps, seed, workers, study, progress, predictor)
+
+
+def names(text: str, valid: Sequence[str], kind: str) -> list[str]:
+    """Comma-separated names, each checked against ``valid``.
+
+    Raises:
+        UnknownNameError: A name not in ``valid``.
+    """
+    chosen = [n.strip() for n in text.split(",") if n.strip()]
+    for name in chosen:
+        if name not in valid:
+            raise UnknownNameError(kind, name, valid)
+    return chosen
+
+
+def _check_seed(seed: int) -> None:
+    if seed < 0:
+        raise InvalidValueError("seed", seed, "a whole number >= 0")
+
+
+def learn(
+    rig: str,
+    data: str | Path,
+    out: str | Path,
+    location_data: str | Path | None = None,
+    models: str = "LSTM,FFNN,SVM-RBF,SVM-linear,SVM-poly,ST-HMP",
+    phases: str = "SL,CG",
+    seed: int = 0,
+    max_epochs: int = 200,
+    curves: bool = True,
+    ablation: bool = True,
+    progress: Callable[[str, int, int], None] | None = None,
+) -> tuple[dict[str, Any], list[Path]]:
+    """The rig's learning study on a data set; its results and the report files written.
+
+    Every name is checked before any loading, the data before any training.
+    """
+    from graspkit.learn import MODELS, Training
+    from graspkit.learn.dataset import PHASES
+    from graspkit.learn.report import write_study_report
+    from graspkit.soft.study import open_dataset, soft_skin_study
+
+    require(rig, "learn")
+    chosen = names(models, list(MODELS), "model")
+    chosen_phases = names(phases, list(PHASES), "phase")
+    _check_seed(seed)
+    dataset = open_dataset(data)
+    location = None if location_data is None else open_dataset(location_data)
+    results = soft_skin_study(
+        dataset,
+        location=location,
+        models=chosen,
+        seed=seed,
+        training=Training(max_epochs=max_epochs),
+        curves=curves,
+        ablation=ablation,
+        phases=chosen_phases,
+        progress=progress,
+    )
+    return results, write_study_report(results, out)
+
+
+def train_predictor(
+    rig: str,
+    data: str | Path,
+    out: str | Path,
+    model: str = "LSTM",
+    phase: str = "SL",
+    seed: int = 0,
+    max_epochs: int = 200,
+    overwrite: bool = False,
+) -> dict[str, object]:
+    """Train and save the live predictor of the rig's campaigns; its summary."""
+    from graspkit.learn import Training
+    from graspkit.learn.predictor import train_predictor as train
+    from graspkit.soft.study import open_dataset
+
+    require(rig, "train-predictor")
+    _check_seed(seed)
+    if Path(out).exists() and not overwrite:
+        raise GraspkitError(f"{out}: exists; pass --overwrite to replace it")
+    predictor = train(open_dataset(data), model, phase, seed, Training(max_epochs=max_epochs))
+    path = predictor.save(out, overwrite=overwrite)
+    return {"model": model, "phase": phase, "folder": str(path), **predictor.describe()}

@@ -13,7 +13,7 @@ from typing import Any
 from graspkit.catalog.spec import NUMERIC_FIELDS, ObjectSpec
 from graspkit.errors import CatalogError, InvalidValueError, UnknownNameError
 
-__all__ = ["Catalog", "load_catalog", "override_object", "parse_catalog"]
+__all__ = ["Catalog", "extend_catalog", "load_catalog", "override_object", "parse_catalog"]
 
 _FIELDS = tuple(f.name for f in dataclasses.fields(ObjectSpec) if f.name != "name")
 _REQUIRED = tuple(
@@ -49,14 +49,24 @@ def load_catalog(extra: str | Path | None = None) -> Catalog:
         CatalogError: The file is missing, not TOML, or an entry is malformed.
     """
     text = resources.files("graspkit.catalog").joinpath("objects.toml").read_text("utf-8")
-    objects = parse_catalog(text, origin="built-in catalog")
-    if extra is not None:
-        path = Path(extra)
-        try:
-            user_text = path.read_text("utf-8")
-        except OSError as err:
-            raise CatalogError(f"cannot read catalog file {path}: {err.strerror}") from None
-        objects.update(parse_catalog(user_text, origin=str(path)))
+    return extend_catalog(Catalog(parse_catalog(text, origin="built-in catalog")), extra)
+
+
+def extend_catalog(base: Catalog, extra: str | Path | None) -> Catalog:
+    """``base`` with the objects of ``extra`` (a TOML file) added or replacing.
+
+    Raises:
+        CatalogError: The file is missing, not TOML, or an entry is malformed.
+    """
+    if extra is None:
+        return base
+    path = Path(extra)
+    try:
+        user_text = path.read_text("utf-8")
+    except OSError as err:
+        raise CatalogError(f"cannot read catalog file {path}: {err.strerror}") from None
+    objects = dict(base.items())
+    objects.update(parse_catalog(user_text, origin=str(path)))
     return Catalog(objects)
 
 

@@ -1,4 +1,4 @@
-"""The controller protocol: calibrated readings in, a grip command out."""
+"""The controller protocol: calibrated readings in, commands per actuator group out."""
 
 from __future__ import annotations
 
@@ -6,9 +6,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Protocol
 
-from graspkit.control.command import DriveMode, GripCommand
+from graspkit.control.command import Commands
 
-__all__ = ["Controller", "Observation"]
+__all__ = ["Controller", "Observation", "Passive"]
 
 
 @dataclass(frozen=True)
@@ -18,8 +18,9 @@ class Observation:
     Attributes:
         t_s: Controller clock in [s].
         phase: Name of the routine phase (the controller may behave per phase).
-        readings: Latest calibrated value of every sensor channel, by name.
-        grip_force_n: The rig's grip-force estimate from its force sensors, in [N].
+        readings: Latest calibrated value of every sensor channel, by channel name.
+        grip_force_n: The rig's grip-force estimate from its force sensors, in [N] (NaN for a
+            rig without force sensors).
     """
 
     t_s: float
@@ -29,26 +30,53 @@ class Observation:
 
 
 class Controller(Protocol):
-    """A grip-force controller. It never sees simulation truth.
+    """A controller. It never sees simulation truth.
+
+    It runs from the first segment of the routine marked ``controlled`` on, every
+    ``period_s``; a controller may also expose ``status() -> dict[str, float]`` (traced as
+    ``ctrl.<key>`` columns) and ``finished`` (ends a segment waiting on it).
 
     Attributes:
         name: Registry name.
-        mode: The drive mode of every command it issues.
         period_s: Its control period in [s].
     """
 
     name: str
-    mode: DriveMode
     period_s: float
 
-    def reset(self, obs: Observation) -> GripCommand:
-        """Start control (first tick of the squeeze phase)."""
+    def reset(self, obs: Observation) -> Commands:
+        """Start control (its first tick)."""
         ...
 
-    def update(self, obs: Observation) -> GripCommand:
+    def update(self, obs: Observation) -> Commands:
         """One control tick."""
         ...
 
     def describe(self) -> dict[str, object]:
         """Parameters for the trace metadata."""
         ...
+
+
+class Passive:
+    """No feedback: the routine's own commands drive the rig (seed 004's SMA routine).
+
+    Args:
+        name: Registry name.
+    """
+
+    period_s = 1.0
+
+    def __init__(self, name: str = "passive") -> None:
+        self.name = name
+
+    def reset(self, obs: Observation) -> Commands:
+        """Nothing to command."""
+        return {}
+
+    def update(self, obs: Observation) -> Commands:
+        """Nothing to command."""
+        return {}
+
+    def describe(self) -> dict[str, object]:
+        """Parameters for the trace metadata."""
+        return {"name": self.name, "feedback": "none"}

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from graspkit.control.base import Observation
-from graspkit.control.command import DriveMode, GripCommand
+from graspkit.control.command import JAW, Commands, DriveMode, GripCommand
 from graspkit.errors import InvalidValueError
 
 __all__ = ["ForceThenHold"]
@@ -20,7 +20,6 @@ class ForceThenHold:
     """
 
     name = "force-then-hold"
-    mode = DriveMode.WIDTH
 
     def __init__(
         self,
@@ -36,17 +35,17 @@ class ForceThenHold:
         self.width_m = 0.0
         self.holding = False
 
-    def reset(self, obs: Observation) -> GripCommand:
+    def reset(self, obs: Observation) -> Commands:
         """Start from the measured width."""
         self.width_m, self.holding = obs.readings[self.width_channel], False
         return self.update(obs)
 
-    def update(self, obs: Observation) -> GripCommand:
+    def update(self, obs: Observation) -> Commands:
         """Close until the target force, then hold."""
         self.holding = self.holding or obs.grip_force_n >= self.target_n
         if not self.holding:
             self.width_m -= self.approach_m_s * self.period_s
-        return GripCommand(DriveMode.WIDTH, self.width_m)
+        return {JAW: GripCommand(DriveMode.WIDTH, self.width_m)}
 
     def describe(self) -> dict[str, object]:
         """Parameters for the trace metadata."""

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from graspkit.control.base import Observation
-from graspkit.control.command import DriveMode, GripCommand
+from graspkit.control.command import JAW, Commands, DriveMode, GripCommand
 from graspkit.errors import InvalidValueError
 
 __all__ = ["ConstantForce"]
@@ -18,7 +18,6 @@ class ConstantForce:
     """
 
     name = "open-loop"
-    mode = DriveMode.FORCE
 
     def __init__(self, force_n: float, period_s: float = 0.1) -> None:
         if not force_n > 0:
@@ -26,13 +25,13 @@ class ConstantForce:
         self.force_n = float(force_n)
         self.period_s = period_s
 
-    def reset(self, obs: Observation) -> GripCommand:
+    def reset(self, obs: Observation) -> Commands:
         """Apply the force."""
-        return GripCommand(DriveMode.FORCE, self.force_n)
+        return {JAW: GripCommand(DriveMode.FORCE, self.force_n)}
 
-    def update(self, obs: Observation) -> GripCommand:
+    def update(self, obs: Observation) -> Commands:
         """Keep the force."""
-        return GripCommand(DriveMode.FORCE, self.force_n)
+        return {JAW: GripCommand(DriveMode.FORCE, self.force_n)}
 
     def describe(self) -> dict[str, object]:
         """Parameters for the trace metadata."""

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 from graspkit.control.base import Observation
-from graspkit.control.command import DriveMode, GripCommand
+from graspkit.control.command import JAW, Commands, DriveMode, GripCommand
 from graspkit.errors import InvalidValueError
 
 __all__ = ["IncrementalPid", "PidGains", "PidVariant"]
@@ -54,7 +54,6 @@ class IncrementalPid:
     """
 
     name = "pid"
-    mode = DriveMode.MOTOR_SPEED
 
     def __init__(
         self,
@@ -77,12 +76,12 @@ class IncrementalPid:
         self._e1 = 0.0
         self._e2 = 0.0
 
-    def reset(self, obs: Observation) -> GripCommand:
+    def reset(self, obs: Observation) -> Commands:
         """Zero the state (u and past errors, as before control starts) and take the first step."""
         self._u = self._e1 = self._e2 = 0.0
         return self.update(obs)
 
-    def update(self, obs: Observation) -> GripCommand:
+    def update(self, obs: Observation) -> Commands:
         """Eq. 54 of seed 001 at one sample."""
         g = self.gains
         ki = g.ki if "I" in self.variant else 0.0
@@ -91,7 +90,7 @@ class IncrementalPid:
         du = g.kp * (e - self._e1) + ki * g.ts_s * e + kd / g.ts_s * (e - 2 * self._e1 + self._e2)
         self._u = min(max(self._u + du, -g.max_speed_rad_s), g.max_speed_rad_s)
         self._e2, self._e1 = self._e1, e
-        return GripCommand(DriveMode.MOTOR_SPEED, self._u)
+        return {JAW: GripCommand(DriveMode.MOTOR_SPEED, self._u)}
 
     def describe(self) -> dict[str, object]:
         """Parameters for the trace metadata."""

@@ -6,7 +6,7 @@ import math
 from typing import Protocol
 
 from graspkit.control.base import Observation
-from graspkit.control.command import DriveMode, GripCommand
+from graspkit.control.command import JAW, Commands, DriveMode, GripCommand
 from graspkit.errors import InvalidValueError
 from graspkit.slip.detector import Detection, SensorHealth, SlipDetector
 from graspkit.slip.trend import Trend
@@ -50,7 +50,6 @@ class SlipAnfisController:
     """
 
     name = "anfis"
-    mode = DriveMode.WIDTH
 
     def __init__(
         self,
@@ -90,13 +89,13 @@ class SlipAnfisController:
         self.fault = SensorHealth.OK
         self.detection = Detection(0.0, Trend.CONSTANT, False, SensorHealth.OK)
 
-    def reset(self, obs: Observation) -> GripCommand:
+    def reset(self, obs: Observation) -> Commands:
         """Start from the measured width, closing towards the contact force."""
         self.detector.reset()
         self._reset_state(obs.readings[self.width_channel])
         return self.update(obs)
 
-    def update(self, obs: Observation) -> GripCommand:
+    def update(self, obs: Observation) -> Commands:
         """One tick: detect, then hold, close to contact, or step on slip."""
         force = obs.grip_force_n
         detection = self.detector.update(obs.readings[self.slip_channel], force)
@@ -112,7 +111,7 @@ class SlipAnfisController:
             self._step(obs.t_s, force, abs(detection.detail))
         if force >= self.max_force_n:  # never press past the object's limit, sensor fault or not
             self.width_m += self.approach_m_s * self.period_s
-        return GripCommand(DriveMode.WIDTH, self.width_m)
+        return {JAW: GripCommand(DriveMode.WIDTH, self.width_m)}
 
     def _step(self, t_s: float, force_n: float, detail_v: float) -> None:
         delta_mm = self.model.predict(force_n, detail_v)

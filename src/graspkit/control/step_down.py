@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from graspkit.control.base import Observation
-from graspkit.control.command import DriveMode, GripCommand
+from graspkit.control.command import JAW, Commands, DriveMode, GripCommand
 from graspkit.errors import InvalidValueError
 
 __all__ = ["ForceStepDown"]
@@ -30,7 +30,6 @@ class ForceStepDown:
     """
 
     name = "min-force-search"
-    mode = DriveMode.FORCE
 
     def __init__(
         self,
@@ -58,14 +57,14 @@ class ForceStepDown:
         self._step_start = 0.0
         self._readings: list[float] = []
 
-    def reset(self, obs: Observation) -> GripCommand:
+    def reset(self, obs: Observation) -> Commands:
         """Apply the start force."""
-        return GripCommand(DriveMode.FORCE, self.start_n)
+        return {JAW: GripCommand(DriveMode.FORCE, self.start_n)}
 
-    def update(self, obs: Observation) -> GripCommand:
+    def update(self, obs: Observation) -> Commands:
         """One tick: outside the search hold the start force; inside it, step down."""
         if obs.phase != "search" or self.finished:
-            return GripCommand(DriveMode.FORCE, self._force)
+            return {JAW: GripCommand(DriveMode.FORCE, self._force)}
         travel_channel = obs.readings[self.slip_channel]
         if self._reference is None:
             self._reference, self._step_start = travel_channel, obs.t_s
@@ -74,13 +73,13 @@ class ForceStepDown:
             self.slip_force_n = obs.grip_force_n
             if self.steps:
                 self.min_force_n = self.steps[-1][1]
-            return GripCommand(DriveMode.FORCE, self._force)
+            return {JAW: GripCommand(DriveMode.FORCE, self._force)}
         self._readings.append(obs.grip_force_n)
         if obs.t_s - self._step_start >= self.dwell_s:
             self.steps.append((self._force, sum(self._readings) / len(self._readings)))
             self._force *= 1.0 - self.step_fraction
             self._step_start, self._readings = obs.t_s, []
-        return GripCommand(DriveMode.FORCE, self._force)
+        return {JAW: GripCommand(DriveMode.FORCE, self._force)}
 
     def describe(self) -> dict[str, object]:
         """Parameters and outcome for the trace metadata."""

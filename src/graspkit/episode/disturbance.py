@@ -6,9 +6,11 @@ a set speed, coins dropped into a cup. What follows (slip, a drop) is left to th
 
 from __future__ import annotations
 
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
-from graspkit.world.backend import MujocoWorld
+if TYPE_CHECKING:
+    from graspkit.world.backend import MujocoWorld
+
 
 __all__ = ["Disturbance"]
 

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from graspkit.errors import InvalidValueError
-from graspkit.world.backend import MujocoWorld
+
+if TYPE_CHECKING:
+    from graspkit.world.backend import MujocoWorld
 
 __all__ = ["AddedMass", "HandAway", "StringPull"]
 

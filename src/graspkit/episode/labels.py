@@ -1,20 +1,24 @@
-"""Episode outcome labels, computed from simulation truth after the run (never fed back)."""
+"""Episode outcome labels, computed from simulation truth after the run (never fed back).
+
+Every rig gets the same labels; a :class:`LabelRule` says which truth columns are the
+fingers' forces on the object and at which phases the object must still be up.
+"""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from graspkit.catalog.spec import ObjectSpec
-from graspkit.episode.config import EpisodeConfig
-from graspkit.episode.routine import PHASE_CODES, Phase
+from graspkit.episode.phases import HELD_PHASES, PHASE_CODES, Phase
+from graspkit.errors import UnknownNameError
 
-__all__ = ["HELD_FORCE_N", "Labels", "compute_labels", "damage_mask"]
+__all__ = ["HELD_FORCE_N", "LabelRule", "Labels", "compute_labels", "damage_mask", "finger_forces"]
 
-HELD_FORCE_N = 0.05  # total pad force below which nothing is held, in [N]
-_HELD_PHASES = (Phase.SMALL_LIFT, Phase.LIFT, Phase.HOLD, Phase.SHAKE, Phase.SEARCH)
+HELD_FORCE_N = 0.05  # total finger force on the object below which nothing is held, in [N]
 
 
 @dataclass(frozen=True)
@@ -22,16 +26,19 @@ class Labels:
     """What happened, from truth.
 
     Attributes:
-        contact: The close phase ended on sensed contact.
-        success: Lifted and still held at the end of the hold.
-        stable: Still held after the shake (only if successful).
-        slip_mm: Largest object travel relative to the pads while held, in [mm].
-        peak_force_n: Largest pad normal force, in [N].
+        contact: The fingers pressed on the object at the end of the close (truth).
+        success: Lifted and still held at the end of the rule's success phase.
+        stable: Still held at the end of the shake (only if successful; with no shake in the
+            routine, nothing shook it: as ``success``).
+        slip_mm: Largest object travel in the pad plane relative to the gripper while held, in
+            [mm].
+        peak_force_n: Largest finger force on the object, in [N].
         min_force_n: Minimum grip force from a search, in [N] (NaN if not measured).
         damaged: The object's damage force was exceeded.
         damage_time_s: When it was first exceeded, in [s] (NaN if never).
         lifted_mm: Height gained at the end of the lift, in [mm].
-        drop_time_s: When the object was lost from the pads while lifting or holding, in [s].
+        drop_time_s: When the object was lost from the fingers while lifting or holding, in
+            [s] (NaN if never).
     """
 
     contact: bool
@@ -53,18 +60,66 @@ class Labels:
         }
 
 
-def damage_mask(pad_force_n: np.ndarray, obj: ObjectSpec) -> np.ndarray:
-    """Per row: has the damage force been exceeded at or before this row."""
-    return np.maximum.accumulate(pad_force_n > obj.damage_force_n)
+@dataclass(frozen=True)
+class LabelRule:
+    """How a rig's truth becomes labels.
+
+    Attributes:
+        finger_forces: Truth channel of each finger's force on the object [N]: a scalar column
+            (a pad's normal force) or a vector channel with ``_x/_y/_z`` columns (its magnitude).
+        rise_m: Rise of the object over its rest height that counts as lifted, in [m].
+        success_phase: The object must be up at the end of this phase for success.
+        held_force_n: Total finger force that must also remain there, in [N]; None: the rise
+            alone decides (seed 004's scale).
+        rest_phase: The object's rest height is taken at the end of this phase; None: before
+            the first step.
+        contact_required: Success needs ``contact``.
+        slip_from: Travel is measured from the end of this phase.
+        object_z: Truth column of the object's height.
+        in_palm: Truth columns of the object's position in the pad plane of the gripper frame.
+    """
+
+    finger_forces: tuple[str, ...]
+    rise_m: float
+    success_phase: Phase = Phase.HOLD
+    held_force_n: float | None = HELD_FORCE_N
+    rest_phase: Phase | None = Phase.APPROACH
+    contact_required: bool = True
+    slip_from: Phase = Phase.SQUEEZE
+    object_z: str = "object_pos_z"
+    in_palm: tuple[str, str] = ("object_in_palm_x", "object_in_palm_z")
+
+    def describe(self) -> dict[str, object]:
+        """The rule for the trace metadata."""
+        return {k: (str(v) if isinstance(v, Phase) else v) for k, v in asdict(self).items()}
+
+
+def finger_forces(truth: Mapping[str, np.ndarray], rule: LabelRule) -> np.ndarray:
+    """Each finger's force on the object per row, shape (rows, fingers) [N]."""
+    columns = []
+    for name in rule.finger_forces:
+        if name in truth:
+            columns.append(np.asarray(truth[name], dtype=np.float64))
+        elif f"{name}_x" in truth:
+            xyz = np.column_stack([truth[f"{name}_{a}"] for a in "xyz"])
+            columns.append(np.linalg.norm(xyz, axis=1))
+        else:
+            raise UnknownNameError("finger force channel", name, truth)
+    return np.column_stack(columns)
+
+
+def damage_mask(forces_n: np.ndarray, obj: ObjectSpec) -> np.ndarray:
+    """Per row: has the object's damage force been exceeded at or before this row."""
+    return np.maximum.accumulate(forces_n > obj.damage_force_n)
 
 
 def compute_labels(
     time_s: np.ndarray,
     phase: np.ndarray,
-    truth: dict[str, np.ndarray],
+    truth: Mapping[str, np.ndarray],
+    initial: Mapping[str, float],
     obj: ObjectSpec,
-    config: EpisodeConfig,
-    contact: bool,
+    rule: LabelRule,
     min_force_n: float = math.nan,
 ) -> Labels:
     """Labels of one episode.
@@ -72,36 +127,43 @@ def compute_labels(
     Args:
         time_s: Row times in [s].
         phase: Row phase codes (``PHASE_CODES``).
-        truth: Truth columns by name (``pad_l_force_n``, ``object_pos_z``, ...).
+        truth: Truth columns by name, one row per physics step.
+        initial: Truth before the first step, by column.
         obj: The object, for its damage limit.
-        config: The routine, for the lift heights.
-        contact: Whether the close phase sensed contact.
+        rule: The rig's label rule.
         min_force_n: Result of a minimum-force search, if one ran.
     """
-    pads = np.maximum(truth["pad_l_force_n"], truth["pad_r_force_n"])
-    total = truth["pad_l_force_n"] + truth["pad_r_force_n"]
-    z = truth["object_pos_z"]
+    forces = finger_forces(truth, rule)
+    pads = forces.max(axis=1) if forces.size else np.zeros(len(time_s))
+    total = forces.sum(axis=1) if forces.size else np.zeros(len(time_s))
+    z = np.asarray(truth[rule.object_z])
     peak = float(pads.max()) if pads.size else 0.0
     damaged_rows = np.flatnonzero(pads > obj.damage_force_n)
-    rest_z = _value_at_end(z, phase, Phase.APPROACH, default=float(z[0]))
-    rise_goal = config.small_lift_m + config.lift_m
+    if rule.rest_phase is None:
+        rest_z = float(initial[rule.object_z])
+    else:
+        rest_z = _value_at_end(z, phase, rule.rest_phase, default=float(z[0]))
 
-    def held_at_end(p: Phase) -> bool:
+    def held_at_end(p: Phase) -> bool | None:
         rows = np.flatnonzero(phase == PHASE_CODES[p])
         if rows.size == 0:
-            return False
+            return None
         last = rows[-1]
-        return bool(z[last] - rest_z >= 0.5 * rise_goal and total[last] > HELD_FORCE_N)
+        up = bool(z[last] - rest_z > rule.rise_m)
+        return up and (rule.held_force_n is None or bool(total[last] > rule.held_force_n))
 
-    held = np.isin(phase, [PHASE_CODES[p] for p in _HELD_PHASES])
+    close = np.flatnonzero(phase == PHASE_CODES[Phase.CLOSE])
+    contact = bool(close.size) and bool(total[close[-1]] > HELD_FORCE_N)
+    held = np.isin(phase, [PHASE_CODES[p] for p in HELD_PHASES])
     lost = held & (total <= HELD_FORCE_N)
     drop_time = float(time_s[np.argmax(lost)]) if lost.any() else math.nan
-    success = contact and held_at_end(Phase.HOLD)
+    success = bool(held_at_end(rule.success_phase)) and (contact or not rule.contact_required)
+    shaken = held_at_end(Phase.SHAKE)
     return Labels(
         contact=contact,
         success=success,
-        stable=success and held_at_end(Phase.SHAKE),
-        slip_mm=_slip_mm(truth, phase, held & ~_after_first(lost)),
+        stable=success and (shaken if shaken is not None else True),
+        slip_mm=_slip_mm(truth, phase, held & ~_after_first(lost), rule),
         peak_force_n=peak,
         min_force_n=min_force_n,
         damaged=bool(damaged_rows.size),
@@ -111,13 +173,15 @@ def compute_labels(
     )
 
 
-def _slip_mm(truth: dict[str, np.ndarray], phase: np.ndarray, rows: np.ndarray) -> float:
-    """Largest travel in the pad plane (palm x, z) since the end of the squeeze."""
-    x, z = truth["object_in_palm_x"], truth["object_in_palm_z"]
-    squeeze = np.flatnonzero(phase == PHASE_CODES[Phase.SQUEEZE])
-    if squeeze.size == 0 or not rows.any():
+def _slip_mm(
+    truth: Mapping[str, np.ndarray], phase: np.ndarray, rows: np.ndarray, rule: LabelRule
+) -> float:
+    """Largest travel in the pad plane since the end of the rule's ``slip_from`` phase."""
+    x, z = (np.asarray(truth[c]) for c in rule.in_palm)
+    start = np.flatnonzero(phase == PHASE_CODES[rule.slip_from])
+    if start.size == 0 or not rows.any():
         return 0.0
-    ref = squeeze[-1]
+    ref = start[-1]
     travel = np.hypot(x[rows] - x[ref], z[rows] - z[ref])
     return float(1e3 * travel.max())
 

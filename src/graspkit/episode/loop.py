@@ -1,33 +1,59 @@
-"""The stepping loop of one episode and its preallocated buffers."""
+"""The stepping loop every rig runs: physics at its step; motions, drive laws and explicit
+damping before each step; sensors on their own clocks and the controller at its period after
+it; segment conditions on what changed.
+
+Per step it writes only what changes every step (the truth snapshot; drives record their own
+per-step values); sensor samples, commands, controller status and phases are written when they
+happen and filled forward by :meth:`StepLoop.finish`.
+"""
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import mujoco
 import numpy as np
 
 from graspkit.control.base import Controller, Observation
-from graspkit.control.command import DriveMode, GripCommand
-from graspkit.episode.config import EpisodeConfig
+from graspkit.control.command import Command, Commands
 from graspkit.episode.disturbance import Disturbance
-from graspkit.episode.routine import CONTROLLED, PHASE_CODES, Phase, PhasePlan
-from graspkit.errors import SimulationError
-from graspkit.sensors.unit import Sensor
-from graspkit.world.backend import MujocoWorld
-from graspkit.world.drive import JawDrive
+from graspkit.episode.phases import PHASE_CODES, Phase
+from graspkit.episode.segments import Segment
+from graspkit.errors import InvalidValueError, SimulationError, UnknownNameError
+from graspkit.sensors.base import Counts, Sensor, Values
 
-__all__ = ["MODE_CODES", "StepArrays", "StepLoop"]
+if TYPE_CHECKING:
+    from graspkit.world.backend import MujocoWorld
+    from graspkit.world.parts.base import Drive
 
-MODE_CODES = {mode: i for i, mode in enumerate(DriveMode)}
+__all__ = ["CommandLog", "StepArrays", "StepLoop"]
+
+_CLOCK_TOLERANCE_S = 1e-9  # a sample due at t is taken at the first step with k dt >= t - this
+
+
+@dataclass(frozen=True)
+class CommandLog:
+    """One actuator group's commands, one row per physics step (held between changes).
+
+    Attributes:
+        modes: The mode names, in the order first seen.
+        mode: Per step, the index into ``modes`` (-1 before the first command).
+        values: Per step, the command's values (NaN before the first), shape (steps, width).
+    """
+
+    modes: tuple[str, ...]
+    mode: np.ndarray
+    values: np.ndarray
 
 
 @dataclass(frozen=True)
 class StepArrays:
-    """One row per physics step: row ``k`` holds the state at ``time_s[k]`` and the command
-    applied from then on. Sensor values, commands and status hold until they change."""
+    """One row per physics step: row ``k`` holds the state after step ``k`` (time ``k dt``) and
+    the commands applied from then on. Sensor values, commands and status hold until they
+    change."""
 
     time_s: np.ndarray
     phase: np.ndarray
@@ -35,208 +61,294 @@ class StepArrays:
     counts: np.ndarray
     values: np.ndarray
     fresh: np.ndarray
-    cmd_mode: np.ndarray
-    cmd_value: np.ndarray
-    drive_force_n: np.ndarray
-    drive_target_m: np.ndarray
+    commands: dict[str, CommandLog]
+    drives: dict[str, np.ndarray]
     status: dict[str, np.ndarray]
 
 
 class StepLoop:
-    """Physics at its step; sensors, controller and disturbances at their own rates.
+    """Runs a routine's segments on one world.
 
-    Per step it writes only what changes every step (truth, drive force and set-point);
-    sensor samples, commands, controller status and phases are written when they happen
-    and filled forward by ``finish``.
+    Args:
+        world: The compiled scene, its drives bound.
+        sensors: The rig's sensors and any instruments, reset for this episode.
+        controller: A fresh controller.
+        grip_channels: Channels whose mean is the grip-force estimate controllers see.
+        rng: Noise of the sensor samples.
+        disturbances: External inputs of an experiment.
     """
 
     def __init__(
         self,
         world: MujocoWorld,
-        drive: JawDrive,
-        sensors: list[Sensor],
-        grip_sensors: tuple[str, ...],
+        sensors: Sequence[Sensor],
         controller: Controller,
-        config: EpisodeConfig,
+        grip_channels: Sequence[str],
         rng: np.random.Generator,
-        capacity: int,
         disturbances: Sequence[Disturbance] = (),
     ) -> None:
-        self.world, self.drive, self.sensors, self.controller = world, drive, sensors, controller
-        self.config, self.rng, self.disturbances = config, rng, tuple(disturbances)
-        dt = world.timestep_s
-        self.dt = dt
+        self.world, self.sensors, self.controller = world, list(sensors), controller
+        self.rng, self.disturbances = rng, tuple(disturbances)
+        self.dt = world.timestep_s
+        self.channels = [c for s in self.sensors for c in s.channels]
+        if len(set(self.channels)) != len(self.channels):
+            raise InvalidValueError("sensor channels", self.channels, "unique channel names")
+        self._channel_index = {c: i for i, c in enumerate(self.channels)}
+        starts = np.cumsum([0] + [len(s.channels) for s in self.sensors])
+        self.slices = [slice(int(a), int(b)) for a, b in itertools.pairwise(starts)]
         self.sensor_truth = [
-            np.array([world.column_index(c) for c in s.truth_columns]) for s in sensors
+            np.array([world.column_index(c) for c in s.truth_columns], dtype=np.intp)
+            for s in self.sensors
         ]
-        self.sensor_every = [max(1, round(1.0 / (s.rate_hz * dt))) for s in sensors]
-        self.sample_every = math.gcd(*self.sensor_every)
-        self.grip_index = [i for i, s in enumerate(sensors) if s.name in grip_sensors]
-        self.control_every = max(1, round(controller.period_s / dt))
-        self.truth = np.empty((capacity, world.model.nsensordata))
-        self.samples: list[tuple[int, int, int, float]] = []  # (row, sensor, counts, value)
-        self.drive_force = np.empty(capacity)
-        self.drive_target = np.empty(capacity)
+        self.grip_index = [self.index(c) for c in grip_channels]
+        self._last = [0.0] * len(self.channels)
+        self._next_t = [0.0] * len(self.sensors)
+        self._next_k = [0] * len(self.sensors)
+        self.samples: list[list[tuple[int, Counts, Values]]] = [[] for _ in self.sensors]
+        self.truth = np.empty((0, world.model.nsensordata))
         self.phase_starts: list[tuple[int, int]] = []  # (row, phase code)
-        self.command_changes: list[tuple[int, int, float]] = [
-            (0, MODE_CODES[drive.command.mode], drive.command.value)
-        ]
+        self.command_log: dict[str, list[tuple[int, str, tuple[float, ...]]]] = {
+            group: [] for group in world.drives
+        }
+        self._current: dict[str, Command] = {}
         self.status_rows: list[tuple[int, Mapping[str, float]]] = []
         self._status = getattr(controller, "status", None)
-        self.names = [s.name for s in sensors]
-        self.last_values = [0.0] * len(sensors)
+        self.control_every = max(1, round(controller.period_s / self.dt))
+        self.control_start = -1
         self.events: list[dict[str, object]] = []
-        self.contact = False
+        self.flags: set[str] = set()
         self.snapshot: np.ndarray | None = None
         self.k = 0
-        self.control_start = -1
-        m = world.model
-        self._qadr = [int(m.jnt_qposadr[m.joint(j).id]) for j in ("jaw_l", "jaw_r")]
-        self._vadr = [int(m.jnt_dofadr[m.joint(j).id]) for j in ("jaw_l", "jaw_r")]
-        self._act_z = m.actuator("mount_z").id
-        self._act_wrist = m.actuator("wrist").id
-        self._act_motor = m.actuator("jaw_motor").id
-        self._z0 = float(world.mount_start_m[2])
+
+    # -- what conditions and controllers see -------------------------------------------------
+
+    def index(self, channel: str) -> int:
+        """Position of a channel in :attr:`values`."""
+        try:
+            return self._channel_index[channel]
+        except KeyError:
+            raise UnknownNameError("sensor channel", channel, self.channels) from None
+
+    @property
+    def values(self) -> Sequence[float]:
+        """Latest calibrated value of every channel."""
+        return self._last
+
+    def observation(self, phase: Phase) -> Observation:
+        """What the controller sees now."""
+        last = self._last
+        grip = (
+            sum(last[i] for i in self.grip_index) / len(self.grip_index)
+            if self.grip_index
+            else math.nan
+        )
+        readings = dict(zip(self.channels, last, strict=True))
+        return Observation(self.k * self.dt, str(phase), readings, grip)
+
+    # -- events and commands -----------------------------------------------------------------
 
     def event(self, kind: str, **detail: object) -> None:
         """Record an event at the current row."""
         self.events.append({"t_s": round(self.k * self.dt, 6), "event": kind, **detail})
 
-    def observation(self, phase: Phase) -> Observation:
-        """What the controller sees now."""
-        values = self.last_values
-        grip = sum(values[i] for i in self.grip_index) / len(self.grip_index)
-        readings = dict(zip(self.names, values, strict=True))
-        return Observation(self.k * self.dt, str(phase), readings, grip)
+    def command(self, commands: Commands) -> None:
+        """Hand commands to their groups' drives, logging each one that changes."""
+        drives = self.world.drives
+        for group, cmd in commands.items():
+            drive = drives.get(group)
+            if drive is None:
+                raise UnknownNameError("actuator group", group, drives)
+            if cmd != self._current.get(group):
+                self._current[group] = cmd
+                self.command_log[group].append((self.k, cmd.mode, tuple(cmd.values)))
+            drive.command(cmd)
 
-    def command(self, cmd: GripCommand) -> None:
-        """Hand a command to the drive, logging it when it changes."""
-        d = self.world.data
-        if cmd != self.drive.command:
-            self.command_changes.append((self.k, MODE_CODES[cmd.mode], cmd.value))
-        self.drive.set_command(cmd, float(d.qpos[self._qadr[0]] + d.qpos[self._qadr[1]]))
-
-    def control_tick(self, phase: Phase, first: bool) -> bool:
-        """One controller tick; True when the controller says the phase is over."""
+    def control_tick(self, phase: Phase, first: bool) -> None:
+        """One controller tick."""
         obs = self.observation(phase)
         self.command(self.controller.reset(obs) if first else self.controller.update(obs))
         if self._status is not None:
             self.status_rows.append((self.k, self._status()))
-        return bool(getattr(self.controller, "finished", False))
 
-    def enter(self, phase: Phase) -> None:
-        """Start a phase: the routine's own jaw commands, or the controller's first tick."""
+    # -- the segments ------------------------------------------------------------------------
+
+    def run(self, segment: Segment) -> bool:
+        """Step through one segment; False when it is skipped (a required flag is not set)."""
+        if not self.flags.issuperset(segment.requires):
+            return False
+        phase = segment.phase
         self.event("phase", phase=str(phase))
         self.phase_starts.append((self.k, PHASE_CODES[phase]))
-        spec = self.drive.spec
-        if phase is Phase.APPROACH:
-            self.command(GripCommand(DriveMode.WIDTH, self.drive.max_opening_m))
-        elif phase is Phase.CLOSE:
-            self.command(
-                GripCommand(DriveMode.MOTOR_SPEED, spec.close_speed_m_s / spec.link_length_m)
-            )
-        elif phase is Phase.RELEASE:
-            self.command(
-                GripCommand(DriveMode.MOTOR_SPEED, -spec.open_speed_m_s / spec.link_length_m)
-            )
-        elif phase in CONTROLLED and self.control_start < 0:
+        if segment.commands:
+            self.command(segment.commands)
+        world, dt = self.world, self.dt
+        model, data = world.model, world.data
+        ctrl, sd = data.ctrl, data.sensordata
+        tracks = self._setpoints(segment)
+        n = (
+            round(segment.duration_s / dt)
+            if segment.duration_s is not None
+            else max((len(t.values) for t in tracks), default=0)
+        )
+        writes = [(t.index, t.controls(n)) for t in tracks if t.values]
+        if self.k + n > len(self.truth):  # room for this segment's steps
+            grown = np.empty((max(self.k + n, 2 * len(self.truth)), self.truth.shape[1]))
+            grown[: self.k] = self.truth[: self.k]
+            self.truth = grown
+        if segment.controlled and self.control_start < 0:
             self.control_start = self.k
             self.control_tick(phase, first=True)
-
-    def run_phase(self, plan: PhasePlan) -> None:
-        """Step through one phase until its duration ends or it ends early."""
-        phase = plan.phase
-        if not self.contact and phase not in (Phase.APPROACH, Phase.CLOSE, Phase.RELEASE):
-            return  # nothing to hold: skip to the release
-        self.enter(phase)
-        world, drive, dt = self.world, self.drive, self.dt
-        model, data = world.model, world.data
-        sd, ctrl, qpos, qvel = data.sensordata, data.ctrl, data.qpos, data.qvel
-        mount_qvel = qvel[world.mount_dofs]  # views: written in place below
-        mount_qfrc = data.qfrc_applied[world.mount_dofs]
-        mount_damping = world.mount_damping
-        ql, qr = self._qadr
-        vl, vr = self._vadr
-        act_z, act_w, act_m = self._act_z, self._act_wrist, self._act_motor
-        truth, drive_force, drive_target = self.truth, self.drive_force, self.drive_target
-        motor_force, step, multiply = drive.motor_force, mujoco.mj_step, np.multiply
+        until = segment.until
+        if until is not None:
+            until.arm(self)
+        laws = [d.law for d in world.drives.values() if d.law is not None]
+        damped, damping = world.damped, world.damping
+        qvel, qfrc = data.qvel, data.qfrc_applied
+        step, multiply = world.physics_step, np.multiply
         disturbances, phase_name = self.disturbances, str(phase)
-        n = round(plan.duration_s / dt)
-        moving = plan.z_from_m != plan.z_to_m
-        swing = plan.swing_rad != 0.0
-        heights = plan.mount_z_steps(n, dt) - self._z0 if moving else None
-        angles = plan.wrist_steps(n, dt) if swing else None
-        ctrl[act_z] = plan.mount_z(0.0) - self._z0
-        ctrl[act_w] = 0.0
-        controlled = phase in CONTROLLED
-        sample_every, control_every = self.sample_every, self.control_every
-        k = self.k
+        truth = self.truth
+        controlled, every, start = segment.controlled, self.control_every, self.control_start
+        next_sample = min(self._next_k, default=n + self.k + 1)
+        k = k0 = self.k
+        fired: dict[str, object] | None = None
         for i in range(n):
-            if heights is not None:
-                ctrl[act_z] = heights[i]
-            if angles is not None:
-                ctrl[act_w] = angles[i]
-            ctrl[act_m] = motor_force(qpos[ql] + qpos[qr], qvel[vl] + qvel[vr])
-            multiply(mount_qvel, mount_damping, out=mount_qfrc)  # explicit mount damping
+            for j, values in writes:
+                ctrl[j] = values[i]
+            for law in laws:
+                law()
+            if damped:
+                multiply(qvel, damping, out=qfrc)  # explicit damping
             for disturbance in disturbances:
                 disturbance.apply(world, k * dt, phase_name)
             step(model, data)
             truth[k] = sd
-            drive_force[k] = drive.force_n
-            drive_target[k] = drive.target_m
             self.k = k
-            done = k % sample_every == 0 and self.sample_sensors(k, phase)
-            if controlled and (k - self.control_start) % control_every == 0:
+            changed = False
+            if k >= next_sample:
+                next_sample = self._sample(k)
+                changed = True
+            if controlled and (k - start) % every == 0:
                 if not np.isfinite(sd).all():
                     raise SimulationError(f"physics diverged at t = {k * dt:.3f} s")
-                done = self.control_tick(phase, first=False) or done
+                self.control_tick(phase, first=False)
+                changed = True
             k += 1
-            if done:
-                break
+            if changed and until is not None:
+                fired = until.check(self)
+                if fired is not None:
+                    break
+        steps = k - k0
         self.k = k
+        for track in tracks:  # where each channel rests: the motion's end, or where it stopped
+            if not track.values:
+                continue
+            done = steps >= len(track.values)
+            last = track.values[min(steps, len(track.values)) - 1] if steps else None
+            value = track.final if done and track.final is not None else last
+            if value is not None:
+                track.drive.hold(track.channel, value)
+        if until is not None:
+            if fired is not None:
+                if until.flag:
+                    self.flags.add(until.flag)
+                self.k = k - 1
+                self.event(until.event, **fired)
+                self.k = k
+            elif until.missed:
+                self.event(until.missed)
         if phase is Phase.LIFT:
             self.snapshot = data.qpos.copy()
-        if phase is Phase.CLOSE and not self.contact:
-            self.event("no_contact")
+        return True
 
-    def sample_sensors(self, k: int, phase: Phase) -> bool:
-        """Sample the sensors due at row ``k``; True when the phase should end (contact)."""
-        sd, rng = self.world.data.sensordata, self.rng
-        samples, values = self.samples, self.last_values
+    def _setpoints(self, segment: Segment) -> list[_Track]:
+        """The segment's motions from the present set-points, as controls per step."""
+        tracks = []
+        drives = self.world.drives
+        for key, motion in segment.motions.items():
+            group, _, channel = key.partition(".")
+            drive = drives.get(group)
+            if drive is None:
+                raise UnknownNameError("actuator group", group, drives)
+            start = drive.setpoint(channel)
+            values = motion.setpoints(start, segment.duration_s, self.dt)
+            tracks.append(
+                _Track(drive, channel, drive.control_index(channel), values, motion.final(start))
+            )
+        return tracks
+
+    def _sample(self, k: int) -> int:
+        """Sample the sensors due at step ``k``; the next step at which one is due."""
+        sd, rng, dt, last = self.world.data.sensordata, self.rng, self.dt, self._last
+        t = k * dt
         for j, sensor in enumerate(self.sensors):
-            if k % self.sensor_every[j]:
+            if self._next_k[j] > k:
                 continue
-            counts, value = sensor.sample(sd[self.sensor_truth[j]], rng)
-            samples.append((k, j, counts, value))
-            values[j] = value
-        if phase is Phase.CLOSE and not self.contact:
-            reading = max(values[i] for i in self.grip_index)
-            if reading >= self.config.contact_threshold_n:
-                self.contact = True
-                self.event("contact", grip_force_n=round(reading, 4))
-                return True
-        return False
+            counts, values = sensor.sample(sd[self.sensor_truth[j]], rng)
+            self.samples[j].append((k, counts, values))
+            last[self.slices[j]] = values
+            period = 1.0 / sensor.rate_hz
+            while self._next_t[j] <= t + _CLOCK_TOLERANCE_S:
+                self._next_t[j] += period
+            self._next_k[j] = _first_step_at(self._next_t[j], dt)
+        return min(self._next_k)
+
+    # -- the record --------------------------------------------------------------------------
+
+    def recorded(self, phase: Phase, channels: Sequence[str]) -> np.ndarray:
+        """Calibrated samples of some channels taken so far during ``phase``, (rows, channels).
+
+        Channels of several sensors must share their sample times (one acquisition clock)."""
+        index = [self.index(c) for c in channels]
+        code = PHASE_CODES[phase]
+        starts = [row for row, _ in self.phase_starts]
+        codes = [c for _, c in self.phase_starts]
+        columns: list[np.ndarray] = []
+        gathered: list[int] = []
+        times: np.ndarray | None = None
+        for j, cols in enumerate(self.slices):
+            mine_index = [i for i in index if cols.start <= i < cols.stop]
+            wanted = [i - cols.start for i in mine_index]
+            if not wanted:
+                continue
+            gathered += mine_index
+            steps = np.array([k for k, _, _ in self.samples[j]], dtype=np.intp)
+            at = np.searchsorted(starts, steps, side="right") - 1
+            mine = steps[(at >= 0) & (np.take(codes, np.maximum(at, 0)) == code)]
+            if times is not None and not np.array_equal(times, mine):
+                raise InvalidValueError("channels", list(channels), "channels on one clock")
+            times = mine
+            keep = np.isin(steps, mine)
+            width = cols.stop - cols.start
+            table = np.array(
+                [v for (_, _, v), k in zip(self.samples[j], keep, strict=True) if k],
+                dtype=np.float64,
+            )
+            columns.append(table.reshape(len(mine), width)[:, wanted])
+        if not columns:
+            return np.empty((0, len(index)))
+        stacked = np.hstack(columns)  # gathered sensor by sensor: back to the order asked for
+        return stacked[:, [gathered.index(i) for i in index]]
 
     def finish(self) -> StepArrays:
-        """Trim to the rows run and fill held values forward."""
-        n, n_sensors = self.k, len(self.sensors)
+        """Trim to the steps run and fill held values forward."""
+        n, n_channels = self.k, len(self.channels)
         rows = np.arange(n)
-        counts = np.zeros((n, n_sensors), dtype=np.int32)
-        values = np.zeros((n, n_sensors))
-        fresh = np.zeros((n, n_sensors), dtype=bool)
-        if self.samples:
-            at, which, code, reading = (np.array(c) for c in zip(*self.samples, strict=True))
-            counts[at, which], values[at, which], fresh[at, which] = code, reading, True
+        counts = np.zeros((n, n_channels), dtype=np.int64)
+        values = np.zeros((n, n_channels))
+        fresh = np.zeros((n, n_channels), dtype=bool)
+        for j, samples in enumerate(self.samples):
+            if not samples:
+                continue
+            at = np.array([s[0] for s in samples])
+            cols = self.slices[j]
+            counts[at, cols] = np.array([s[1] for s in samples], dtype=np.int64)
+            values[at, cols] = np.array([s[2] for s in samples], dtype=np.float64)
+            fresh[at, cols] = True
         last = np.maximum.accumulate(np.where(fresh, rows[:, None], 0), axis=0)
-        columns = np.arange(n_sensors)
+        columns = np.arange(n_channels)
         phase = np.zeros(n, dtype=np.int8)
-        for start, phase_code in self.phase_starts:
-            phase[start:] = phase_code
-        mode = np.zeros(n, dtype=np.int8)
-        value = np.zeros(n)
-        for start, mode_code, v in self.command_changes:
-            mode[start:] = mode_code
-            value[start:] = v
+        for start, code in self.phase_starts:
+            phase[start:] = code
         return StepArrays(
             time_s=rows * self.dt,
             phase=phase,
@@ -244,10 +356,12 @@ class StepLoop:
             counts=counts[last, columns],
             values=values[last, columns],
             fresh=fresh,
-            cmd_mode=mode,
-            cmd_value=value,
-            drive_force_n=self.drive_force[:n],
-            drive_target_m=self.drive_target[:n],
+            commands={g: _command_log(log, n) for g, log in self.command_log.items()},
+            drives={
+                f"{group}.{name}": column[:n]
+                for group, drive in self.world.drives.items()
+                for name, column in drive.columns().items()
+            },
             status=self._status_columns(n),
         )
 
@@ -263,3 +377,39 @@ class StepLoop:
         latest = np.searchsorted(ticks, np.arange(n), side="right") - 1
         held = np.where(latest[:, None] >= 0, table[np.maximum(latest, 0)], np.nan)
         return {key: held[:, j] for j, key in enumerate(keys)}
+
+
+def _first_step_at(t_s: float, dt_s: float) -> int:
+    """The first step ``k`` with ``k dt + tolerance >= t``."""
+    k = max(0, math.ceil((t_s - _CLOCK_TOLERANCE_S) / dt_s) - 1)
+    while k * dt_s + _CLOCK_TOLERANCE_S < t_s:
+        k += 1
+    return k
+
+
+@dataclass(frozen=True)
+class _Track:
+    """One motion of a segment: its channel, control index, set-points and final set-point."""
+
+    drive: Drive
+    channel: str
+    index: int
+    values: list[float]
+    final: float | None
+
+    def controls(self, n: int) -> list[float]:
+        """Controls for ``n`` steps (set-points less the offset), holding the last one."""
+        offset = self.drive.offset(self.channel)
+        values = self.values[:n] + [self.values[-1]] * max(0, n - len(self.values))
+        return [v - offset for v in values]
+
+
+def _command_log(log: list[tuple[int, str, tuple[float, ...]]], n: int) -> CommandLog:
+    modes = tuple(dict.fromkeys(mode for _, mode, _ in log))
+    width = max((len(v) for _, _, v in log), default=1)
+    mode = np.full(n, -1, dtype=np.int8)
+    values = np.full((n, width), np.nan)
+    for start, name, v in log:
+        mode[start:] = modes.index(name)
+        values[start:, : len(v)] = v
+    return CommandLog(modes, mode, values)

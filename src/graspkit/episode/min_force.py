@@ -9,12 +9,11 @@ from typing import TYPE_CHECKING
 from graspkit.catalog.spec import ObjectSpec
 from graspkit.control.step_down import ForceStepDown
 from graspkit.episode.config import EpisodeConfig
-from graspkit.episode.routine import MIN_FORCE_PHASES
 from graspkit.episode.runner import EpisodeResult, EpisodeSetup, run_episode
-from graspkit.sensors.unit import DisplacementGauge
+from graspkit.sensors.gauge import DisplacementGauge
 
 if TYPE_CHECKING:
-    from graspkit.rigs.base import Rig
+    from graspkit.rigs.jaw import JawRig
 
 __all__ = ["MinForceResult", "find_min_force"]
 
@@ -58,7 +57,7 @@ class MinForceResult:
 
 
 def find_min_force(
-    rig: Rig,
+    rig: JawRig,
     obj: ObjectSpec,
     config: EpisodeConfig | None = None,
     seed: int = 0,
@@ -69,7 +68,9 @@ def find_min_force(
     If the start force does not lift the object, the search restarts at 1.5 times the force,
     up to the gripper's limit. Slip is read from a lab reference gauge on the object.
     """
-    config = config or EpisodeConfig()
+    from graspkit.rigs.jaw import MIN_FORCE_PHASES
+
+    config = config or rig.config
     limit = rig.gripper.drive.max_force_n
     start = rig.default_force_n * 2 if start_n is None else start_n
     rig.check_force(start)

@@ -1,169 +1,276 @@
-"""Run one episode: physics at its step, sensors and controller at their own rates."""
+"""Run one episode on the shared engine: a rig builds it, the loop steps it, truth labels it.
+
+``run_episode(setup)`` asks the setup's rig to build an :class:`Episode` (scene, sensors,
+routine, label rule), then :func:`simulate` runs it. Nothing here names a part or a rig.
+"""
 
 from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
 from graspkit.catalog.spec import ObjectSpec
 from graspkit.control.base import Controller
-from graspkit.episode.config import EpisodeConfig
 from graspkit.episode.disturbance import Disturbance
-from graspkit.episode.labels import Labels, compute_labels
-from graspkit.episode.loop import StepLoop
-from graspkit.episode.routine import GRASP_PHASES, Phase, plan_routine
-from graspkit.errors import InvalidValueError
-from graspkit.sensors.unit import Sensor
-from graspkit.world.backend import MujocoWorld
-from graspkit.world.drive import JawDrive
-from graspkit.world.scene import ObjectPose, SceneOptions, build_scene_xml
+from graspkit.episode.labels import LabelRule, Labels, compute_labels
+from graspkit.episode.loop import CommandLog, StepLoop
+from graspkit.episode.phases import Phase
+from graspkit.episode.segments import Routine
+from graspkit.sensors.base import Sensor
+from graspkit.world.scene import Scene
 
 if TYPE_CHECKING:
     from graspkit.rigs.base import Rig
+    from graspkit.world.backend import MujocoWorld
 
-__all__ = ["EpisodeResult", "EpisodeSetup", "run_episode", "scene_facts"]
+__all__ = [
+    "Episode",
+    "EpisodeResult",
+    "EpisodeSetup",
+    "ObjectPose",
+    "Probe",
+    "Recorded",
+    "run_episode",
+    "simulate",
+]
+
+
+@dataclass(frozen=True)
+class ObjectPose:
+    """Where the object rests: centre x, y in [m], yaw about z in [rad], and the height of
+    what it rests on in [m] (0: the table; above 0: a supporting hand)."""
+
+    x_m: float = 0.0
+    y_m: float = 0.0
+    yaw_rad: float = 0.0
+    support_z_m: float = 0.0
+
+
+class Recorded(Protocol):
+    """What a probe may read: the calibrated samples recorded so far."""
+
+    def recorded(self, phase: Phase, channels: Sequence[str]) -> np.ndarray:
+        """Samples of ``channels`` taken during ``phase``, shape (rows, channels)."""
+        ...
+
+
+class Probe(Protocol):
+    """Something that looks at the recording mid-episode, e.g. a live outcome predictor
+    (seed 004, sec. VII-E); its result goes to the metadata under ``probes.<name>``.
+
+    """
+
+    @property
+    def name(self) -> str:
+        """Metadata key."""
+        ...
+
+    @property
+    def after(self) -> Phase:
+        """It runs when the routine leaves this phase."""
+        ...
+
+    def __call__(self, recorded: Recorded) -> dict[str, object]:
+        """A JSON-ready result."""
+        ...
 
 
 @dataclass
 class EpisodeSetup:
-    """Everything one episode needs.
+    """What one episode is asked to be; its rig turns it into an :class:`Episode`.
 
     Attributes:
-        rig: The system (gripper, sensors, grip-force estimate).
-        obj: The object.
+        rig: The system.
+        obj: The object to grasp.
         controller: A fresh controller (it keeps state).
-        config: Routine timing and motion.
+        config: The rig's routine settings (None: the rig's preset).
         seed: Seeds every random draw (sensor units, noise, perception).
-        phases: The routine.
+        phases: A subset of the rig's routine, by phase (None: the whole routine).
         instruments: Lab instruments sampled beside the rig's sensors (e.g. a slip gauge).
-        pose: Object placement; the default puts it at the origin.
+        pose: Where the object rests.
         disturbances: External inputs of an experiment (a pulling string, added coins).
-        scene: Contact settings; the rig's when None (the time step comes from ``config``).
+        scene: The rig's scene settings replaced (None: the rig's).
+        plan: A rig-specific plan of the episode (seed 004: the scene and grasp target).
+        probes: Looks at the recording mid-episode.
     """
 
     rig: Rig
     obj: ObjectSpec
     controller: Controller
-    config: EpisodeConfig = field(default_factory=EpisodeConfig)
+    config: Any = None
     seed: int = 0
-    phases: tuple[Phase, ...] = GRASP_PHASES
+    phases: tuple[Phase, ...] | None = None
     instruments: tuple[Sensor, ...] = ()
     pose: ObjectPose = field(default_factory=ObjectPose)
     disturbances: tuple[Disturbance, ...] = ()
-    scene: SceneOptions | None = None
+    scene: Any = None
+    plan: Any = None
+    probes: tuple[Probe, ...] = ()
+
+
+@dataclass
+class Episode:
+    """Everything the engine runs, built by a rig.
+
+    Attributes:
+        setup: What was asked for.
+        scene: The composed scene.
+        sensors: The rig's sensors and the setup's instruments.
+        routine: The segments.
+        labels: How truth becomes labels.
+        grip_channels: Channels whose mean is the grip-force estimate controllers see.
+        facts: Physical facts of the scene sensor models need (never given to controllers).
+        noise_rng: Noise of the sensor samples.
+        record_hz: Rows of the trace per second (None: one per physics step).
+        meta: Rig-specific metadata (its config, its plan).
+    """
+
+    setup: EpisodeSetup
+    scene: Scene
+    sensors: list[Sensor]
+    routine: Routine
+    labels: LabelRule
+    grip_channels: tuple[str, ...]
+    facts: Mapping[str, object]
+    noise_rng: np.random.Generator
+    record_hz: float | None = None
+    meta: Mapping[str, object] = field(default_factory=dict)
 
 
 @dataclass
 class EpisodeResult:
     """Arrays of one episode, one row per physics step, plus events and labels.
 
-    Row ``k`` holds the state at ``time_s[k]`` and the command applied from then on.
+    Row ``k`` holds the state after step ``k`` (time ``k dt``) and the commands applied from
+    then on; sensor values hold between samples (``fresh`` marks the samples).
     """
 
-    setup: EpisodeSetup
+    episode: Episode
     time_s: np.ndarray
     phase: np.ndarray
     truth: np.ndarray
     truth_columns: list[str]
-    sensors: list[Sensor]
+    initial_truth: np.ndarray
+    channels: list[str]
     counts: np.ndarray
     values: np.ndarray
     fresh: np.ndarray
-    cmd_mode: np.ndarray
-    cmd_value: np.ndarray
-    drive_force_n: np.ndarray
-    drive_target_m: np.ndarray
+    commands: dict[str, CommandLog]
+    drives: dict[str, np.ndarray]
+    status: dict[str, np.ndarray]
     events: list[dict[str, object]]
     labels: Labels
     snapshot_qpos: np.ndarray | None
-    scene_xml: str
-    status: dict[str, np.ndarray] = field(default_factory=dict)
+    probes: dict[str, dict[str, object]] = field(default_factory=dict)
+
+    @property
+    def setup(self) -> EpisodeSetup:
+        """What was asked for."""
+        return self.episode.setup
+
+    @property
+    def sensors(self) -> list[Sensor]:
+        """The sensors sampled."""
+        return self.episode.sensors
+
+    @property
+    def scene_xml(self) -> str:
+        """The scene's MJCF."""
+        return self.episode.scene.xml
 
     def truth_column(self, name: str) -> np.ndarray:
         """One truth column by name."""
         return self.truth[:, self.truth_columns.index(name)]
 
-    def sensor_values(self, name: str) -> np.ndarray:
-        """Calibrated values of one sensor (held between samples)."""
-        return self.values[:, [s.name for s in self.sensors].index(name)]
+    def sensor_values(self, channel: str) -> np.ndarray:
+        """Calibrated values of one channel (held between samples)."""
+        return self.values[:, self.channels.index(channel)]
+
+    def record_rows(self) -> np.ndarray:
+        """The rows the trace keeps: every step, or the ticks of a ``record_hz`` clock."""
+        hz = self.episode.record_hz
+        n = len(self.time_s)
+        if hz is None:
+            return np.arange(n)
+        dt = float(self.time_s[1] - self.time_s[0]) if n > 1 else 1.0
+        rows, next_t, period = [], 0.0, 1.0 / hz
+        for k in range(n):
+            if k * dt + 1e-9 >= next_t:
+                rows.append(k)
+                next_t += period
+        return np.array(rows, dtype=np.intp)
 
 
-def run_episode(setup: EpisodeSetup) -> EpisodeResult:
-    """Simulate one grasp episode.
+def run_episode(
+    setup: EpisodeSetup, on_world: Callable[[MujocoWorld], None] | None = None
+) -> EpisodeResult:
+    """Build the setup's episode with its rig and simulate it.
+
+    Args:
+        setup: The episode asked for.
+        on_world: Called with the compiled world before the first step (a benchmark may wrap
+            ``world.physics_step`` there).
 
     Raises:
-        InvalidValueError: The object does not fit the gripper.
+        InvalidValueError: The setup does not fit the rig (an object too wide, a bad option).
         SimulationError: The physics diverged.
     """
-    rig, obj, config, controller = setup.rig, setup.obj, setup.config, setup.controller
-    build_rng, noise_rng, perception_rng = (
-        np.random.default_rng(s) for s in np.random.SeedSequence(setup.seed).spawn(3)
-    )
-    gripper = rig.gripper
-    support = setup.pose.support_z_m
-    grasp_z = max(
-        support + obj.half_height_m, gripper.pad_half_size_m[2] + config.grasp_clearance_m
-    )
-    estimate = np.array(
-        [setup.pose.x_m, setup.pose.y_m]
-    ) + config.perception_noise_m * perception_rng.standard_normal(2)
-    start = (
-        float(estimate[0]),
-        float(estimate[1]),
-        support
-        + 2 * obj.half_height_m
-        + gripper.pad_half_size_m[2]
-        + 0.03
-        + gripper.wrist_to_pad_m,
-    )
-    scene = dataclasses.replace(setup.scene or rig.scene, timestep_s=config.timestep_s)
-    xml = build_scene_xml(gripper, obj, scene, setup.pose, start)
-    world = MujocoWorld(xml)
-    sensors = [*rig.make_sensors(build_rng), *setup.instruments]
-    names = [s.name for s in sensors]
-    missing = [g for g in rig.grip_sensors if g not in names]
-    if missing:
-        raise InvalidValueError("rig.grip_sensors", missing, f"channels among {names}")
-    facts = scene_facts(obj, rig, config)
-    for sensor in sensors:
-        sensor.reset(facts)
+    return simulate(setup.rig.build(setup), on_world)
+
+
+def simulate(
+    episode: Episode, on_world: Callable[[MujocoWorld], None] | None = None
+) -> EpisodeResult:
+    """Run a built episode: its routine on a fresh world, then labels from truth."""
+    from graspkit.world.backend import MujocoWorld
+
+    setup = episode.setup
+    world = MujocoWorld(episode.scene)
+    if on_world is not None:
+        on_world(world)
+    for sensor in episode.sensors:
+        sensor.reset(episode.facts)
     for disturbance in setup.disturbances:
         disturbance.reset(world)
-    plans = plan_routine(config, setup.phases, start[2], grasp_z + gripper.wrist_to_pad_m)
     loop = StepLoop(
         world,
-        JawDrive(gripper, config.timestep_s),
-        sensors,
-        rig.grip_sensors,
-        controller,
-        config,
-        noise_rng,
-        sum(round(p.duration_s / config.timestep_s) for p in plans) + 1,
+        episode.sensors,
+        setup.controller,
+        episode.grip_channels,
+        episode.noise_rng,
         setup.disturbances,
     )
-    for plan in plans:
-        loop.run_phase(plan)
+    probes: dict[str, dict[str, object]] = {}
+    routine = episode.routine
+    for i, segment in enumerate(routine):
+        loop.run(segment)
+        leaving = i + 1 == len(routine) or routine[i + 1].phase is not segment.phase
+        for probe in setup.probes:
+            if leaving and probe.after is segment.phase:
+                probes[probe.name] = probe(loop)
     arrays = loop.finish()
-    truth_cols = {c: arrays.truth[:, i] for i, c in enumerate(world.columns)}
+    columns = {c: arrays.truth[:, i] for i, c in enumerate(world.columns)}
+    initial = {c: float(world.initial_truth[i]) for i, c in enumerate(world.columns)}
     labels = compute_labels(
         arrays.time_s,
         arrays.phase,
-        truth_cols,
-        obj,
-        config,
-        loop.contact,
-        getattr(controller, "min_force_n", math.nan),
+        columns,
+        initial,
+        setup.obj,
+        episode.labels,
+        getattr(setup.controller, "min_force_n", math.nan),
     )
     if labels.damaged:
         loop.events.append(
             {
                 "t_s": labels.damage_time_s,
                 "event": "damage",
-                "limit_n": obj.damage_force_n,
+                "limit_n": setup.obj.damage_force_n,
                 "peak_force_n": labels.peak_force_n,
             }
         )
@@ -171,23 +278,13 @@ def run_episode(setup: EpisodeSetup) -> EpisodeResult:
         loop.events.append({"t_s": labels.drop_time_s, "event": "drop"})
     loop.events.sort(key=lambda e: float(e["t_s"]))  # type: ignore[arg-type]
     return EpisodeResult(
-        setup=setup,
+        episode=episode,
         truth_columns=world.columns,
-        sensors=sensors,
+        initial_truth=world.initial_truth,
+        channels=loop.channels,
         events=loop.events,
         labels=labels,
         snapshot_qpos=loop.snapshot,
-        scene_xml=xml,
+        probes=probes,
         **{f.name: getattr(arrays, f.name) for f in dataclasses.fields(arrays)},
     )
-
-
-def scene_facts(obj: ObjectSpec, rig: Rig, config: EpisodeConfig) -> dict[str, object]:
-    """Physical facts of the scene that sensor models need (never given to controllers)."""
-    return {
-        "friction": obj.friction,
-        "surface": obj.surface,
-        "object_half_width_m": obj.grasp_width_m / 2,
-        "pad_half_size_m": rig.gripper.pad_half_size_m,
-        "timestep_s": config.timestep_s,
-    }

@@ -5,8 +5,6 @@ from __future__ import annotations
 import io
 import json
 import math
-import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,6 +15,7 @@ import numpy.typing as npt
 
 from graspkit.errors import GraspkitError, InvalidValueError, UnknownNameError
 from graspkit.learn.channels import CHANNELS, SENSOR_GROUPS, group_channels
+from graspkit.trace.atomic import atomic_file
 
 __all__ = [
     "CHANNELS",
@@ -227,15 +226,7 @@ def save_dataset(dataset: GraspDataset, path: str | Path) -> Path:
     arrays["meta.json"] = np.frombuffer(json.dumps(meta).encode("utf-8"), dtype=np.uint8)
     buffer = io.BytesIO()
     np.savez_compressed(buffer, allow_pickle=False, **arrays)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(buffer.getvalue())
-        os.replace(tmp, target)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    return target
+    return atomic_file(target, lambda tmp: tmp.write_bytes(buffer.getvalue()))
 
 
 def load_dataset(path: str | Path) -> GraspDataset:

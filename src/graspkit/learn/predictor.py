@@ -23,9 +23,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import os
-import shutil
-import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -43,6 +40,7 @@ from graspkit.learn.models.net import NetState
 from graspkit.learn.preprocess import TimeStepNormalizer
 from graspkit.learn.protocol import TARGETS, _carve_validation, task_data
 from graspkit.learn.splits import derive_seed
+from graspkit.trace.atomic import atomic_folder
 
 __all__ = [
     "NORMALIZERS_FILE",
@@ -265,15 +263,7 @@ class GraspPredictor:
         target = Path(path)
         if target.exists() and not overwrite:
             raise PredictorError(target, "exists; pass overwrite=True to replace it")
-        target.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent))
-        try:
-            self._write(tmp)
-            _move_into_place(tmp, target)
-        finally:
-            if tmp.exists():
-                shutil.rmtree(tmp)
-        return target
+        return atomic_folder(target, self._write)
 
     def _head_predict(self, target: str, x: np.ndarray) -> tuple[bool, float | None]:
         head = self._heads[target]
@@ -444,22 +434,6 @@ def _for_inference(
     net = _inference_net(model, seed, k, training)
     net.load_state(classifier.state())
     return net
-
-
-def _move_into_place(tmp: Path, target: Path) -> None:
-    """Rename the finished folder ``tmp`` to ``target``, replacing an old ``target`` last."""
-    if not target.exists():
-        os.replace(tmp, target)
-        return
-    old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent))
-    os.replace(target, old / target.name)
-    try:
-        os.replace(tmp, target)
-    except BaseException:
-        os.replace(old / target.name, target)
-        raise
-    finally:
-        shutil.rmtree(old, ignore_errors=True)
 
 
 def _read_meta(folder: Path) -> dict[str, Any]:

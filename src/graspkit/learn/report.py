@@ -11,8 +11,6 @@ from __future__ import annotations
 import io
 import json
 import math
-import os
-import uuid
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any, Literal
@@ -25,6 +23,7 @@ from rich.text import Text
 
 from graspkit.errors import InvalidValueError
 from graspkit.learn.paper import paper_reference
+from graspkit.trace.atomic import atomic_file
 
 __all__ = [
     "LOCATION_NAMES",
@@ -132,8 +131,8 @@ def write_study_report(
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
     written = [
-        _atomic(folder / "results.json", lambda p: p.write_text(text, encoding="utf-8")),
-        _atomic(
+        atomic_file(folder / "results.json", lambda p: p.write_text(text, encoding="utf-8")),
+        atomic_file(
             folder / "tables.txt",
             lambda p: p.write_text(render_tables(tables), encoding="utf-8"),
         ),
@@ -362,19 +361,9 @@ def _novel_table(novel: Mapping[str, Any], paper: Mapping[str, Any]) -> Table:
 # ---------------------------------------------------------------- figures
 
 
-def _atomic(target: Path, write: Callable[[Path], object]) -> Path:
-    tmp = target.with_name(f".{target.name}.{uuid.uuid4().hex}.tmp")
-    try:
-        write(tmp)
-        os.replace(tmp, target)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return target
-
-
 def _save(fig: Figure, target: Path) -> Path:
     # A bare Figure, not pyplot: rendered by Agg, never shown, no global figure registry.
-    return _atomic(target, lambda p: fig.savefig(p, format="png", dpi=120))
+    return atomic_file(target, lambda p: fig.savefig(p, format="png", dpi=120))
 
 
 def _figure_legend(fig: Figure, loc: _Outside, ncols: int = 1) -> None:

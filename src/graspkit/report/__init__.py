@@ -1,7 +1,13 @@
-"""Figures, snapshots and the episode report folder."""
+"""Figures and the episode report folder."""
 
 from graspkit.report.figure import plot_episode, shade_phases
-from graspkit.report.folder import episode_name, write_episode
-from graspkit.report.render import render_snapshot
+from graspkit.report.folder import FIGURE_FILE, SNAPSHOT_FILE, episode_name, write_episode
 
-__all__ = ["episode_name", "plot_episode", "render_snapshot", "shade_phases", "write_episode"]
+__all__ = [
+    "FIGURE_FILE",
+    "SNAPSHOT_FILE",
+    "episode_name",
+    "plot_episode",
+    "shade_phases",
+    "write_episode",
+]

@@ -5,19 +5,18 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.axes import Axes
 
-from graspkit.control.command import DriveMode
-from graspkit.episode.routine import CONTROLLED, Phase
+from graspkit.control.command import JAW, DriveMode
+from graspkit.episode.phases import PHASE_CODES, Phase
 from graspkit.episode.runner import EpisodeResult
 
-__all__ = ["plot_episode", "shade_phases"]
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+__all__ = ["plot_episode", "pyplot", "shade_phases"]
 
 _PHASE_COLOURS = ("#f2f2f2", "#e3ecf7")
 _MODE_UNITS = {
@@ -25,6 +24,16 @@ _MODE_UNITS = {
     DriveMode.MOTOR_SPEED: ("motor speed command", "rad/s", 1.0),
     DriveMode.WIDTH: ("width command", "mm", 1e3),
 }
+
+
+def pyplot() -> Any:
+    """matplotlib's pyplot on the Agg back-end (no screen needed), imported on first use."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
 
 
 def shade_phases(
@@ -58,6 +67,7 @@ def shade_phases(
 def plot_episode(result: EpisodeResult, path: str | Path) -> Path:
     """Write the three-panel episode figure as a PNG."""
     t = result.time_s
+    plt = pyplot()
     fig, axes = plt.subplots(3, 1, figsize=(9, 7.5), sharex=True, constrained_layout=True)
     force_ax, cmd_ax, z_ax = axes
     for ax in axes:
@@ -69,8 +79,7 @@ def plot_episode(result: EpisodeResult, path: str | Path) -> Path:
     force_ax.plot(
         t, result.truth_column("pad_r_force_n"), color="C1", lw=1.0, ls="--", label="pad R (truth)"
     )
-    grip = [s.name for s in result.sensors if s.name in result.setup.rig.grip_sensors]
-    for name in grip:
+    for name in result.episode.grip_channels:
         force_ax.plot(
             t, result.sensor_values(name), lw=0.8, alpha=0.8, label=f"{name} (calibrated)"
         )
@@ -81,22 +90,26 @@ def plot_episode(result: EpisodeResult, path: str | Path) -> Path:
     force_ax.set_ylabel("pad normal force [N]")
     force_ax.legend(loc="upper right", fontsize=7, ncol=2)
 
-    controlled = np.isin(result.phase, [list(Phase).index(p) for p in CONTROLLED])
-    for code, mode in enumerate(DriveMode):
-        rows = controlled & (result.cmd_mode == code)
+    controlled_phases = {s.phase for s in result.episode.routine if s.controlled}
+    controlled = np.isin(result.phase, [PHASE_CODES[p] for p in controlled_phases])
+    log = result.commands[JAW]
+    for code, mode in enumerate(log.modes):
+        rows = controlled & (log.mode == code)
         if not rows.any():
             continue
-        name, unit, scale = _MODE_UNITS[mode]
+        name, unit, scale = _MODE_UNITS[DriveMode(mode)]
         cmd_ax.plot(
             t,
-            np.where(rows, result.cmd_value * scale, np.nan),
+            np.where(rows, log.values[:, 0] * scale, np.nan),
             color="C3",
             lw=1.2,
             label=f"controller {name}",
         )
         cmd_ax.set_ylabel(f"{name} [{unit}]")
     motor_ax = cmd_ax.twinx()
-    motor_ax.plot(t, result.drive_force_n, color="0.45", lw=0.8, alpha=0.8, label="motor force")
+    motor_ax.plot(
+        t, result.drives["jaw.force_n"], color="0.45", lw=0.8, alpha=0.8, label="motor force"
+    )
     motor_ax.set_ylabel("motor force per pad [N]", color="0.4")
     lines = cmd_ax.get_legend_handles_labels()
     more = motor_ax.get_legend_handles_labels()
@@ -104,7 +117,7 @@ def plot_episode(result: EpisodeResult, path: str | Path) -> Path:
 
     z = result.truth_column("object_pos_z")
     mount = result.truth_column("mount_z_m")
-    grasp_row = int(np.argmax(result.phase >= list(Phase).index(Phase.SQUEEZE)))
+    grasp_row = int(np.argmax(result.phase >= PHASE_CODES[Phase.SQUEEZE]))
     z_ax.plot(t, 1e3 * (z - z[0]), color="C2", lw=1.2, label="object height (truth)")
     z_ax.plot(
         t,

@@ -1,12 +1,10 @@
-"""The episode report folder: trace, metadata, figure and snapshot."""
+"""The episode report folder: trace, metadata, the rig's figure and a snapshot."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from graspkit.episode.runner import EpisodeResult
-from graspkit.report.figure import plot_episode
-from graspkit.report.render import render_snapshot
 from graspkit.trace.format import episode_meta, episode_table
 from graspkit.trace.io import write_folder
 
@@ -30,8 +28,10 @@ def write_episode(
 
     def extras(tmp: Path) -> None:
         if figure:
-            plot_episode(result, tmp / FIGURE_FILE)
+            result.setup.rig.figure(result, tmp / FIGURE_FILE)
         if snapshot:
-            render_snapshot(result, tmp / SNAPSHOT_FILE)
+            from graspkit.world.render import render_snapshot
+
+            render_snapshot(result.scene_xml, result.snapshot_qpos, tmp / SNAPSHOT_FILE)
 
     return write_folder(Path(out) / episode_name(result), table, meta, extras)

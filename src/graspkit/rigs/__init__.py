@@ -1,12 +1,14 @@
 """The seed systems as rig presets, in one registry."""
 
 from graspkit.registry import Registry
-from graspkit.rigs.base import ControllerFactory, Rig
+from graspkit.rigs.base import COMMANDS, ControllerFactory, Rig, RigSupport
+from graspkit.rigs.jaw import JawRig
 from graspkit.rigs.parallel import PARALLEL
 from graspkit.rigs.slip_anfis import SLIP_ANFIS
+from graspkit.rigs.soft_skin import SOFT_SKIN, SoftSkinRig
 
-__all__ = ["RIGS", "ControllerFactory", "Rig"]
+__all__ = ["COMMANDS", "RIGS", "ControllerFactory", "JawRig", "Rig", "RigSupport", "SoftSkinRig"]
 
 RIGS: Registry[Rig] = Registry("rig")
-RIGS.register(PARALLEL.name, PARALLEL)
-RIGS.register(SLIP_ANFIS.name, SLIP_ANFIS)
+for _rig in (PARALLEL, SLIP_ANFIS, SOFT_SKIN):
+    RIGS.register(_rig.name, _rig)

@@ -1,57 +1,93 @@
-"""A rig: gripper, sensors and the controllers it supports, as one preset."""
+"""The rig protocol: what every seed system provides to the shared engine and the CLI.
+
+A rig builds its episodes (scene from parts, sensors, routine, label rule) from a setup, makes
+its controllers, lists its objects, draws its own figure, and says which commands and options
+it supports. The CLI and the tests iterate the registry and ask the rig; nothing above a rig
+names one.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Protocol
 
-import numpy as np
-
+from graspkit.catalog import Catalog
 from graspkit.control.base import Controller
-from graspkit.episode.config import EpisodeConfig
-from graspkit.errors import InvalidValueError, UnknownNameError
-from graspkit.sensors.unit import Sensor
-from graspkit.world.gripper import ParallelGripperSpec
-from graspkit.world.scene import SceneOptions
 
-__all__ = ["ControllerFactory", "Rig"]
+if TYPE_CHECKING:
+    from graspkit.episode.runner import Episode, EpisodeResult, EpisodeSetup
+
+__all__ = ["COMMANDS", "ControllerFactory", "Rig", "RigSupport"]
 
 # (force_n, options, max_force_n) -> controller; max_force_n is the object's force limit
 # as an operator knows it from the product catalog (never simulation state).
 ControllerFactory = Callable[[float, Mapping[str, str], float], Controller]
 
+COMMANDS = ("grasp", "min-force", "dataset", "learn", "train-predictor", "reproduce")
+"""CLI commands a rig may support."""
+
 
 @dataclass(frozen=True)
-class Rig:
-    """Everything that is the same from one episode of a system to the next.
+class RigSupport:
+    """What a rig supports.
 
     Attributes:
-        name: Registry name.
-        description: One line for listings.
-        source: The seed paper(s) it follows.
-        gripper: Gripper geometry and drive.
-        make_sensors: Builds (and calibrates) the rig's sensors from a seeded generator.
-        grip_sensors: Channels whose mean is the grip-force estimate controllers see.
-        controllers: Controller name -> factory(force_n, options).
-        default_controller: Used when none is named.
-        default_force_n: Force (target, constant or initial) when none is given, in [N].
-        controller_forces: Per-controller defaults that replace ``default_force_n``.
-        config: The rig's routine preset (time step, phases' timing).
-        scene: The rig's contact settings (the time step comes from ``config``).
+        commands: The CLI commands it answers (see :data:`COMMANDS`).
+        max_force_n: Largest ``--force`` in [N]; None when the rig has no force set-point.
+        set_prefixes: ``--set`` targets it takes: ``object``, ``episode``, ``controller``.
+        studies: Campaign studies of ``graspkit dataset`` (empty: no campaigns).
     """
 
-    name: str
-    description: str
-    source: str
-    gripper: ParallelGripperSpec
-    make_sensors: Callable[[np.random.Generator], list[Sensor]]
-    grip_sensors: tuple[str, ...]
-    controllers: Mapping[str, ControllerFactory]
-    default_controller: str
-    default_force_n: float
-    config: EpisodeConfig = field(default_factory=EpisodeConfig)
-    controller_forces: Mapping[str, float] = field(default_factory=dict)
-    scene: SceneOptions = field(default_factory=SceneOptions)
+    commands: frozenset[str]
+    max_force_n: float | None = None
+    set_prefixes: frozenset[str] = field(default_factory=lambda: frozenset({"object", "episode"}))
+    studies: tuple[str, ...] = ()
+
+
+class Rig(Protocol):
+    """A seed system as a preset on the shared engine."""
+
+    @property
+    def name(self) -> str:
+        """Registry name."""
+        ...
+
+    @property
+    def description(self) -> str:
+        """One line for listings."""
+        ...
+
+    @property
+    def source(self) -> str:
+        """The seed paper(s) it follows."""
+        ...
+
+    @property
+    def supports(self) -> RigSupport:
+        """Commands and options it supports."""
+        ...
+
+    @property
+    def example_object(self) -> str:
+        """An object of its catalog it grasps well (smoke tests, examples)."""
+        ...
+
+    @property
+    def controllers(self) -> Mapping[str, ControllerFactory]:
+        """Controller name -> factory."""
+        ...
+
+    @property
+    def default_controller(self) -> str:
+        """Used when none is named."""
+        ...
+
+    @property
+    def config(self) -> Any:
+        """The routine preset (a frozen dataclass; ``--set episode.FIELD`` replaces fields)."""
+        ...
 
     def controller(
         self,
@@ -60,27 +96,30 @@ class Rig:
         options: Mapping[str, str] | None = None,
         max_force_n: float | None = None,
     ) -> Controller:
-        """Build a controller of this rig.
+        """Build one of its controllers.
 
         Raises:
-            UnknownNameError: The rig has no controller of that name.
-            InvalidValueError: The force is outside the gripper's range.
+            UnknownNameError: No controller of that name.
+            InvalidValueError: A force outside the rig's range, or a force for a rig without one.
         """
-        name = name or self.default_controller
-        if name not in self.controllers:
-            raise UnknownNameError("controller", name, self.controllers, f"for rig {self.name!r}")
-        force = (
-            self.controller_forces.get(name, self.default_force_n) if force_n is None else force_n
-        )
-        self.check_force(force)
-        limit = self.gripper.drive.max_force_n
-        cap = limit if max_force_n is None else min(max_force_n, limit)
-        return self.controllers[name](force, options or {}, cap)
+        ...
 
-    def check_force(self, force_n: float) -> None:
-        """Raise unless ``0 < force_n <= max force`` of the gripper."""
-        limit = self.gripper.drive.max_force_n
-        if not 0 < force_n <= limit:
-            raise InvalidValueError(
-                "force", force_n, f"a force in (0, {limit:g}] N for rig {self.name!r}"
-            )
+    def catalog(self, extra: str | Path | None = None) -> Catalog:
+        """The objects it grasps, with a user's file of objects added."""
+        ...
+
+    def build(self, setup: EpisodeSetup) -> Episode:
+        """The episode of a setup: scene, sensors, routine, label rule.
+
+        Raises:
+            InvalidValueError: The setup does not fit the rig.
+        """
+        ...
+
+    def figure(self, result: EpisodeResult, path: Path) -> Path:
+        """Write the rig's episode figure as a PNG."""
+        ...
+
+    def describe(self) -> dict[str, object]:
+        """The rig for listings (``graspkit rigs``): sensors' channels, controllers, range."""
+        ...

@@ -5,10 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 from graspkit.control.pid import PidGains
-from graspkit.rigs.base import Rig
 from graspkit.rigs.controllers import open_loop, pid
-from graspkit.sensors.unit import Sensor, calibrated_fsr
-from graspkit.world.gripper import ParallelGripperSpec
+from graspkit.rigs.jaw import JawRig
+from graspkit.sensors.base import Sensor
+from graspkit.sensors.force import calibrated_fsr
+from graspkit.world.grippers.parallel import ParallelGripperSpec
 
 __all__ = ["PARALLEL"]
 
@@ -21,7 +22,7 @@ def _sensors(rng: np.random.Generator) -> list[Sensor]:
     ]
 
 
-PARALLEL = Rig(
+PARALLEL = JawRig(
     name="parallel",
     description="two-jaw parallel gripper, FSR on each pad, motor-speed drive",
     source="seed 001",

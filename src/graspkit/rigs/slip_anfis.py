@@ -11,14 +11,14 @@ from graspkit.control.base import Controller
 from graspkit.control.pid import PidGains
 from graspkit.control.slip_anfis import SlipAnfisController
 from graspkit.episode.config import EpisodeConfig
-from graspkit.rigs.base import Rig
+from graspkit.mechanics.jaw_drive import JawDriveSpec
 from graspkit.rigs.controllers import float_option, only_options, open_loop, pid
+from graspkit.rigs.jaw import JawRig, SceneOptions
+from graspkit.sensors.base import Sensor
 from graspkit.sensors.bridge import load_cell
 from graspkit.sensors.encoder import JawEncoder
-from graspkit.sensors.unit import Sensor
 from graspkit.slip.sensor import SlipSensor
-from graspkit.world.gripper import JawDriveSpec, ParallelGripperSpec
-from graspkit.world.scene import SceneOptions
+from graspkit.world.grippers.parallel import ParallelGripperSpec
 
 __all__ = ["SLIP_ANFIS", "SLIP_GRIPPER"]
 
@@ -57,7 +57,7 @@ def _anfis(force_n: float, options: Mapping[str, str], max_force_n: float) -> Co
 # k L2 Kp Ts (seed 001 eqs. 51, 54) on this stiffer skin.
 RETUNED_PID = PidGains(kp=0.06, ki=0.13, kd=0.0002, ts_s=0.1)
 
-SLIP_ANFIS = Rig(
+SLIP_ANFIS = JawRig(
     name="slip-anfis",
     description="two-finger gripper, slip sensor (FSR-406 under ridged skin) + load cell, ANFIS",
     source="seed 003",
@@ -75,4 +75,5 @@ SLIP_ANFIS = Rig(
     # block (after visible slip only). At 0.02 s they do not drop out but a sliding sphere
     # loses more normal force and none of the fruit trials is caught. Measured, not fitted.
     scene=SceneOptions(contact_timeconst_s=0.01),
+    commands=frozenset({"grasp", "min-force", "reproduce"}),
 )

@@ -9,9 +9,8 @@ import numpy as np
 
 from graspkit.errors import InvalidValueError
 from graspkit.sensors.adc import Adc
-from graspkit.sensors.calibration import calibrate
 from graspkit.sensors.chain import ForceSensorChain
-from graspkit.sensors.unit import ForceSensorUnit
+from graspkit.sensors.force import ForceSensorUnit, calibrated_force_sensor
 
 __all__ = ["BridgeAmplifier", "StrainGauge", "load_cell"]
 
@@ -79,18 +78,18 @@ def load_cell(
     rng: np.random.Generator,
     rate_hz: float = 1000.0,
     capacity_n: float = 20.0,
+    adc: Adc = Adc(bits=12, vref_v=5.0, noise_v=1e-3),  # noqa: B008 - frozen value object
 ) -> ForceSensorUnit:
-    """A load cell behind a 12-bit acquisition card, calibrated with a line (seed 000, eq. 17 form).
+    """A strain-gauge load cell behind an acquisition card, calibrated with a line (seed 000,
+    eq. 17 form) on ten loads up to 90 % of ``capacity_n``.
 
-    Seed 003 (sec. 2.2) names only "a force sensor" on the other finger; a strain-gauge
-    cell of ``capacity_n`` full scale is assumed. Gauge sensitivity is set so full scale
-    uses the amplifier's swing above its offset.
+    Seed 003 (sec. 2.2) names only "a force sensor" on the other finger; a strain-gauge cell of
+    ``capacity_n`` full scale behind a 12-bit card is assumed. Gauge sensitivity is set so full
+    scale uses the amplifier's swing above its offset.
     """
     amp = BridgeAmplifier()
     span_v = amp.rail_v - amp.offset_v
     k = span_v * 4 / (amp.gain * amp.v_exc_v) / capacity_n
-    chain = ForceSensorChain(
-        StrainGauge(amp.r0_ohm, k), amp, Adc(bits=12, vref_v=5.0, noise_v=1e-3)
-    )
+    chain = ForceSensorChain(StrainGauge(amp.r0_ohm, k), amp, adc)
     loads = np.linspace(0.0, 0.9 * capacity_n, 10)
-    return ForceSensorUnit(name, truth, chain, calibrate(chain, loads, rng, kind="linear"), rate_hz)
+    return calibrated_force_sensor(name, truth, chain, loads, rng, "linear", rate_hz)

@@ -25,7 +25,16 @@ class JawEncoder:
     max_opening_m: float = 0.1
     resolution_m: float = 1e-5  # assumed: 0.01 mm
     rate_hz: float = 1000.0
-    unit: str = "m"
+
+    @property
+    def channels(self) -> tuple[str, ...]:
+        """One channel, the encoder's name."""
+        return (self.name,)
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        """Metres."""
+        return ("m",)
 
     @property
     def truth_columns(self) -> tuple[str, ...]:
@@ -35,10 +44,12 @@ class JawEncoder:
     def reset(self, facts: Mapping[str, object]) -> None:
         """Stateless."""
 
-    def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[int, float]:
+    def sample(
+        self, truth: np.ndarray, rng: np.random.Generator
+    ) -> tuple[tuple[int], tuple[float]]:
         """Counts and jaw separation in [m]."""
         counts = round((self.max_opening_m - float(truth[0])) / self.resolution_m)
-        return counts, counts * self.resolution_m
+        return (counts,), (counts * self.resolution_m,)
 
     def describe(self) -> dict[str, object]:
         """Parameters for the trace metadata."""

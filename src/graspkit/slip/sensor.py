@@ -131,13 +131,22 @@ class SlipSensor:
     fsr: FsrPowerLaw = FSR406
     divider: VoltageDivider = SEED003_DIVIDER
     adc: Adc = PCI1710
-    unit: str = "V"
 
     def __post_init__(self) -> None:
         if self.side not in ("l", "r"):
             raise InvalidValueError("slip sensor side", self.side, "'l' or 'r'")
         self._truth = slip_truth_columns(self.side)
         self.reset({"friction": 0.5, "surface": "wood", "object_half_width_m": 0.0})
+
+    @property
+    def channels(self) -> tuple[str, ...]:
+        """One channel, the sensor's name."""
+        return (self.name,)
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        """Volts at the divider's output."""
+        return ("V",)
 
     @property
     def truth_columns(self) -> tuple[str, ...]:
@@ -164,7 +173,9 @@ class SlipSensor:
         self._t = 0.0
         self._last: tuple[int, float] = (0, 0.0)
 
-    def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[int, float]:
+    def sample(
+        self, truth: np.ndarray, rng: np.random.Generator
+    ) -> tuple[tuple[int], tuple[float]]:
         """Counts and output voltage in [V] for the current contact state."""
         skin, dt = self.skin, self._dt
         normal = float(truth[0])
@@ -197,9 +208,9 @@ class SlipSensor:
             self._jump_n = float(rng.exponential(skin.percolation_n))
         effective = self._film_n + self._ringing.real
         volts = self.divider.output_v(self.fsr.resistance_ohm(effective))
-        reading = self._faulted(self.adc.counts(volts, rng))
+        counts, value = self._faulted(self.adc.counts(volts, rng))
         self._t += dt
-        return reading
+        return (counts,), (value,)
 
     def _faulted(self, counts: int) -> tuple[int, float]:
         fault = self.fault

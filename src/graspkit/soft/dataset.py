@@ -1,46 +1,75 @@
-"""Campaign folder -> ``graspkit.learn.GraspDataset`` (CG and SL recordings, labels)."""
+"""Campaign folder -> ``graspkit.learn.GraspDataset`` (CG and SL recordings, labels).
+
+The recorded phases' lengths and the skin's rate come from each trace's own metadata (the
+routine config the campaign ran with), not from today's preset.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
+import pyarrow as pa
 
+from graspkit.campaign.summary import grasp_folders
 from graspkit.errors import GraspkitError
 from graspkit.learn.channels import CHANNELS
 from graspkit.learn.dataset import GraspDataset
-from graspkit.soft.runner import SoftConfig, SoftPhase, fit_rows, phase_lengths
-from graspkit.soft.trace import phase_rows
-from graspkit.trace.io import read_trace
+from graspkit.soft.config import SoftConfig
+from graspkit.soft.routine import RECORDED, fit_rows, phase_lengths
+from graspkit.trace.io import Trace, read_trace
 
-__all__ = ["GRASPS_DIR", "grasp_folders", "load_campaign"]
+__all__ = ["load_campaign", "phase_rows"]
 
-GRASPS_DIR = "grasps"
-
-
-def grasp_folders(folder: str | Path) -> list[Path]:
-    """Complete grasp folders of a campaign, in grasp order."""
-    base = Path(folder) / GRASPS_DIR
-    if not base.is_dir():
-        raise GraspkitError(f"{folder} is not a soft-skin data set: no {GRASPS_DIR}/ folder")
-    return sorted(p for p in base.iterdir() if p.is_dir() and not p.name.startswith("."))
+# Format 1 (before the shared engine) named the close phase after seed 004's CG.
+_V1_PHASES = {"CG": "close_gripper", "SL": "small_lift"}
 
 
-def load_campaign(folder: str | Path, config: SoftConfig | None = None) -> GraspDataset:
-    """Read every grasp trace; CG and SL padded/trimmed to the routine's 16.5 s and 1.5 s."""
-    c = config or SoftConfig()
-    lengths = phase_lengths(c)
+def phase_rows(trace: Trace, recorded: str) -> np.ndarray:
+    """The 28 skin values of the rows of one recorded phase (``"CG"``, ``"SL"``), (rows, 28)."""
+    table: pa.Table = trace.table
+    name = _V1_PHASES[recorded] if trace.format == "graspkit-trace/1" else str(RECORDED[recorded])
+    phases = table["phase"].combine_chunks()
+    rows = (
+        np.asarray(phases.dictionary.to_pylist(), dtype=object)[phases.indices.to_numpy()] == name
+    )
+    return np.column_stack([table[f"{c}.value"].to_numpy()[rows] for c in CHANNELS])
+
+
+def _config(trace: Trace) -> SoftConfig:
+    stored = trace.meta.get("config") or {}
+    known = {k: v for k, v in stored.items() if k in SoftConfig.__dataclass_fields__}
+    try:
+        return SoftConfig(**known)
+    except (TypeError, ValueError) as err:
+        raise GraspkitError(f"{trace.path}: unreadable routine config ({err})") from None
+
+
+def load_campaign(folder: str | Path) -> GraspDataset:
+    """Read every grasp trace; CG and SL padded or trimmed to the lengths of the routine each
+    campaign ran (16.5 s and 1.5 s at 30 Hz in seed 004).
+
+    Raises:
+        GraspkitError: No grasps, or grasps recorded with different routines.
+    """
     cg, sl, success, stable, objects, location = [], [], [], [], [], []
+    rate: float | None = None
     for path in grasp_folders(folder):
         trace = read_trace(path)
+        config = _config(trace)
+        if rate is None:
+            rate, lengths = config.record_hz, phase_lengths(config)
+        elif config.record_hz != rate or phase_lengths(config) != lengths:
+            raise GraspkitError(f"{path}: recorded with another routine than the first grasp")
         labels = trace.meta["labels"]
-        cg.append(fit_rows(phase_rows(trace.table, SoftPhase.CG), lengths[SoftPhase.CG]))
-        sl.append(fit_rows(phase_rows(trace.table, SoftPhase.SL), lengths[SoftPhase.SL]))
+        cg.append(fit_rows(phase_rows(trace, "CG"), lengths["CG"]))
+        sl.append(fit_rows(phase_rows(trace, "SL"), lengths["SL"]))
         success.append(bool(labels["success"]))
         stable.append(bool(labels["stable"]))
         objects.append(str(trace.meta["object"]["name"]))
-        location.append(int(trace.meta.get("location", -1)))
-    if not cg:
+        plan = trace.meta.get("plan") or trace.meta  # format 1 kept the plan at the top level
+        location.append(int(plan.get("location", -1)))
+    if rate is None:
         raise GraspkitError(f"{folder} holds no grasps yet")
     has_location = any(v >= 0 for v in location)
     return GraspDataset(
@@ -51,5 +80,5 @@ def load_campaign(folder: str | Path, config: SoftConfig | None = None) -> Grasp
         stable=np.array(stable),
         objects=np.array(objects),
         location=np.array(location) if has_location else None,
-        sample_rate_hz=c.record_hz,
+        sample_rate_hz=rate,
     )

@@ -10,9 +10,12 @@ from types import MappingProxyType
 import numpy as np
 
 from graspkit.catalog import Catalog, ObjectSpec, parse_catalog
-from graspkit.soft.scene import TRAY_CENTER_XY, TRAY_SIZE_M, PlacedObject
+from graspkit.world.parts import PlacedObject, Tray
 
-__all__ = ["CAMPAIGN_WEIGHTS", "campaign_objects", "place", "random_scene"]
+__all__ = ["CAMPAIGN_WEIGHTS", "TRAY", "campaign_objects", "place", "random_scene"]
+
+TRAY = Tray()
+"""Seed 004's tray on its scale (sec. IV)."""
 
 # seed 004, sec. VI: "75 % of the grasps have been recorded on 10 objects". The first ten
 # share 75 %, the rest 25 % (relative weights assumed).
@@ -54,23 +57,23 @@ def place(spec: ObjectSpec, x: float, y: float, yaw: float, lying: bool) -> Plac
 
 
 def random_scene(
-    objects: Catalog, rng: np.random.Generator, name: str | None = None, clutter: bool = True
+    objects: Catalog, rng: np.random.Generator, obj: ObjectSpec | None = None, clutter: bool = True
 ) -> list[PlacedObject]:
-    """The object to grasp first (``name`` or a weighted draw), maybe one more as clutter;
+    """The object to grasp first (``obj`` or a weighted draw), maybe one more as clutter;
     random poses in the tray."""
     names = list(CAMPAIGN_WEIGHTS)
     weights = np.array([CAMPAIGN_WEIGHTS[n] for n in names])
-    chosen = [objects[name].name if name else str(rng.choice(names, p=weights / weights.sum()))]
+    specs = [obj if obj is not None else objects[str(rng.choice(names, p=weights / weights.sum()))]]
     if rng.random() < CLUTTER_PROBABILITY and clutter:
-        chosen.append(str(rng.choice(names, p=weights / weights.sum())))
+        specs.append(objects[str(rng.choice(names, p=weights / weights.sum()))])
     placed: list[PlacedObject] = []
-    for n in chosen:
+    for spec in specs:
         for _ in range(20):  # keep clutter apart from the target
-            x = TRAY_CENTER_XY[0] + rng.uniform(-1, 1) * (TRAY_SIZE_M[0] / 2 - MARGIN_M)
-            y = TRAY_CENTER_XY[1] + rng.uniform(-1, 1) * (TRAY_SIZE_M[1] / 2 - MARGIN_M)
+            x = TRAY.center_xy_m[0] + rng.uniform(-1, 1) * (TRAY.size_m[0] / 2 - MARGIN_M)
+            y = TRAY.center_xy_m[1] + rng.uniform(-1, 1) * (TRAY.size_m[1] / 2 - MARGIN_M)
             if all(math.hypot(x - p.x_m, y - p.y_m) > 0.09 for p in placed):
                 break
-        placed.append(place(objects[n], x, y, rng.uniform(0, math.pi), bool(rng.random() < 0.5)))
+        placed.append(place(spec, x, y, rng.uniform(0, math.pi), bool(rng.random() < 0.5)))
     return placed
 
 

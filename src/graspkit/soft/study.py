@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from graspkit.campaign.summary import GRASPS_DIR
 from graspkit.errors import GraspkitError
 from graspkit.learn import (
     MODEL_NAMES,
@@ -24,7 +25,7 @@ from graspkit.learn import (
 from graspkit.learn.external import LABELS_FILE
 from graspkit.learn.protocol import CURVE_FRACTIONS
 from graspkit.learn.study import LOCATION_SPLITS
-from graspkit.soft.dataset import GRASPS_DIR, load_campaign
+from graspkit.soft.dataset import load_campaign
 from graspkit.soft.placement import CAMPAIGN_WEIGHTS
 
 __all__ = ["NOVEL_OBJECTS", "novel_objects_in", "open_dataset", "soft_skin_study"]

@@ -1,97 +1,107 @@
-"""The episode trace: one Arrow table of per-step columns and one JSON-ready metadata dict."""
+"""The one trace schema of every rig: an Arrow table of per-row columns and a JSON sidecar.
+
+Columns: ``t_s``, ``phase``; per sensor channel ``<channel>.counts|value|fresh``; per actuator
+group ``cmd.<group>.mode`` and ``cmd.<group>.value`` (``value_<i>`` for several values) and
+its drive's ``drive.<group>.<name>``; ``damaged``; the controller's own ``ctrl.<key>``; and
+``truth.<column>``. Rows are every physics step, or the ticks of the rig's record clock.
+"""
 
 from __future__ import annotations
 
-import dataclasses
-import math
 import platform
 from importlib.metadata import version
 from typing import Any
 
-import mujoco
 import numpy as np
 import pyarrow as pa
 
-from graspkit.control.command import DriveMode
-from graspkit.episode.labels import damage_mask
-from graspkit.episode.routine import Phase
+from graspkit.episode.labels import damage_mask, finger_forces
+from graspkit.episode.phases import Phase
 from graspkit.episode.runner import EpisodeResult
+from graspkit.trace.jsonable import jsonable
 
-__all__ = ["FORMAT", "episode_meta", "episode_table", "jsonable"]
+__all__ = ["FORMAT", "READABLE_FORMATS", "episode_meta", "episode_table", "jsonable"]
 
-FORMAT = "graspkit-trace/1"
+FORMAT = "graspkit-trace/2"
+READABLE_FORMATS = ("graspkit-trace/1", FORMAT)
+"""Formats the reader takes (version 1: traces before the shared engine)."""
 
 
 def episode_table(result: EpisodeResult) -> pa.Table:
-    """Columns: ``t_s``, ``phase``, ``<sensor>.counts|value|fresh``, ``cmd.*``, ``drive.*``,
-    ``damaged``, ``ctrl.<status>`` (what the controller reports of itself) and
-    ``truth.<channel>``; one row per physics step."""
+    """The trace table of an episode (see the module docstring for its columns)."""
+    rows = result.record_rows()
     columns: dict[str, pa.Array] = {
-        "t_s": pa.array(result.time_s),
-        "phase": _categorical(result.phase, [str(p) for p in Phase]),
+        "t_s": pa.array(result.time_s[rows]),
+        "phase": _categorical(result.phase[rows], [str(p) for p in Phase]),
     }
-    for j, sensor in enumerate(result.sensors):
-        columns[f"{sensor.name}.counts"] = pa.array(result.counts[:, j])
-        columns[f"{sensor.name}.value"] = pa.array(result.values[:, j])
-        columns[f"{sensor.name}.fresh"] = pa.array(result.fresh[:, j])
-    columns["cmd.mode"] = _categorical(result.cmd_mode, [str(m) for m in DriveMode])
-    columns["cmd.value"] = pa.array(result.cmd_value)
-    columns["drive.force_n"] = pa.array(result.drive_force_n)
-    columns["drive.target_m"] = pa.array(result.drive_target_m)
-    pads = np.maximum(result.truth_column("pad_l_force_n"), result.truth_column("pad_r_force_n"))
-    columns["damaged"] = pa.array(damage_mask(pads, result.setup.obj))
+    for j, channel in enumerate(result.channels):
+        columns[f"{channel}.counts"] = pa.array(result.counts[rows, j])
+        columns[f"{channel}.value"] = pa.array(result.values[rows, j])
+        columns[f"{channel}.fresh"] = pa.array(result.fresh[rows, j])
+    for group, log in result.commands.items():
+        if not log.modes:
+            continue  # a group no one commanded (its set-points are motions, in the truth)
+        columns[f"cmd.{group}.mode"] = _categorical(log.mode[rows], list(log.modes))
+        width = log.values.shape[1]
+        before = log.mode[rows] < 0  # null before the group's first command
+        for i in range(width):
+            key = f"cmd.{group}.value" if width == 1 else f"cmd.{group}.value_{i}"
+            columns[key] = pa.array(log.values[rows, i], mask=before)
+    for key, values in result.drives.items():
+        columns[f"drive.{key}"] = pa.array(values[rows])
+    truth = {c: result.truth[:, i] for i, c in enumerate(result.truth_columns)}
+    forces = finger_forces(truth, result.episode.labels).max(axis=1)
+    columns["damaged"] = pa.array(damage_mask(forces, result.setup.obj)[rows])
     for key, values in result.status.items():
-        columns[f"ctrl.{key}"] = pa.array(values)
+        columns[f"ctrl.{key}"] = pa.array(values[rows], from_pandas=True)  # NaN: none yet
     for i, name in enumerate(result.truth_columns):
-        columns[f"truth.{name}"] = pa.array(result.truth[:, i])
+        columns[f"truth.{name}"] = pa.array(result.truth[rows, i])
     return pa.table(columns)
 
 
 def episode_meta(result: EpisodeResult) -> dict[str, Any]:
-    """Rig, object, seed, versions, config, controller, sensors, labels and events."""
-    setup = result.setup
+    """Rig, scene, object, seed, versions, config, routine, controller, sensors, labels, events."""
+    episode, setup = result.episode, result.setup
+    rig = setup.rig
     meta = {
         "format": FORMAT,
-        "rig": {
-            "name": setup.rig.name,
-            "source": setup.rig.source,
-            "gripper": dataclasses.asdict(setup.rig.gripper),
-        },
+        "rig": {"name": rig.name, "source": rig.source, "description": rig.description},
+        "scene": episode.scene.describe(),
         "object": setup.obj.to_dict(),
         "seed": setup.seed,
         "versions": {
             "graspkit": version("graspkit"),
-            "mujoco": mujoco.__version__,
+            "mujoco": version("mujoco"),
             "numpy": np.__version__,
             "python": platform.python_version(),
         },
-        "config": dataclasses.asdict(setup.config),
-        "phases": [str(p) for p in setup.phases],
+        **episode.meta,
+        "routine": [segment.describe() for segment in episode.routine],
         "controller": setup.controller.describe(),
-        "sensors": {s.name: s.describe() for s in result.sensors},
+        "sensors": {
+            s.name: {
+                **s.describe(),
+                "channels": list(s.channels),
+                "units": list(s.units),
+                "rate_hz": s.rate_hz,
+            }
+            for s in result.sensors
+        },
+        "disturbances": [d.describe() for d in setup.disturbances],
+        "label_rule": episode.labels.describe(),
         "labels": result.labels.to_dict(),
+        "probes": result.probes,
         "events": result.events,
-        "rows": len(result.time_s),
+        "timestep_s": float(result.time_s[1] - result.time_s[0])
+        if len(result.time_s) > 1
+        else None,
+        "record_hz": episode.record_hz,
+        "rows": len(result.record_rows()),
     }
     clean: dict[str, Any] = jsonable(meta)
     return clean
 
 
-def jsonable(value: Any) -> Any:
-    """Plain JSON types: tuples to lists, NaN to None, infinities to ``"inf"``/``"-inf"``."""
-    if isinstance(value, dict):
-        return {str(k): jsonable(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [jsonable(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float):
-        if math.isnan(value):
-            return None
-        if math.isinf(value):
-            return "inf" if value > 0 else "-inf"
-    return value
-
-
 def _categorical(codes: np.ndarray, names: list[str]) -> pa.DictionaryArray:
-    return pa.DictionaryArray.from_arrays(pa.array(codes.astype(np.int8)), pa.array(names))
+    indices = pa.array(codes.astype(np.int8), mask=codes < 0)
+    return pa.DictionaryArray.from_arrays(indices, pa.array(names, type=pa.string()))

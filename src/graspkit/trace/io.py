@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,6 +12,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from graspkit.errors import GraspkitError
+from graspkit.trace.atomic import atomic_folder
+from graspkit.trace.format import READABLE_FORMATS
 
 __all__ = ["META_FILE", "TRACE_FILE", "Trace", "read_trace", "write_folder"]
 
@@ -30,6 +29,11 @@ class Trace:
     meta: dict[str, Any]
     path: Path
 
+    @property
+    def format(self) -> str:
+        """The schema version it was written in."""
+        return str(self.meta.get("format", ""))
+
 
 def write_folder(
     folder: str | Path,
@@ -37,40 +41,23 @@ def write_folder(
     meta: dict[str, Any],
     extras: Callable[[Path], None] | None = None,
 ) -> Path:
-    """Write ``trace.parquet``, ``meta.json`` and whatever ``extras(tmp_dir)`` adds.
+    """Write ``trace.parquet``, ``meta.json`` and whatever ``extras(tmp_dir)`` adds, whole or
+    not at all (:func:`graspkit.trace.atomic.atomic_folder`); an existing folder is replaced."""
 
-    Everything goes to a hidden temporary folder beside ``folder`` that is renamed into
-    place when complete, so a crash never leaves a half-written episode; an existing folder
-    of the same name is replaced.
-    """
-    target = Path(folder)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent))
-    try:
+    def fill(tmp: Path) -> None:
         pq.write_table(table, tmp / TRACE_FILE, compression="zstd")
         (tmp / META_FILE).write_text(json.dumps(meta, indent=2, allow_nan=False) + "\n", "utf-8")
         if extras is not None:
             extras(tmp)
-        if target.exists():
-            old = Path(
-                tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent)
-            )
-            os.replace(target, old / target.name)
-            os.replace(tmp, target)
-            shutil.rmtree(old)
-        else:
-            os.replace(tmp, target)
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp)
-    return target
+
+    return atomic_folder(folder, fill)
 
 
 def read_trace(folder: str | Path) -> Trace:
     """Read an episode folder.
 
     Raises:
-        GraspkitError: The folder lacks a complete trace.
+        GraspkitError: The folder lacks a complete trace, or holds one of an unknown format.
     """
     path = Path(folder)
     try:
@@ -78,4 +65,10 @@ def read_trace(folder: str | Path) -> Trace:
         table = pq.read_table(path / TRACE_FILE)
     except (OSError, ValueError) as err:
         raise GraspkitError(f"{path} is not a complete graspkit trace: {err}") from None
+    if not isinstance(meta, dict) or meta.get("format") not in READABLE_FORMATS:
+        found = meta.get("format") if isinstance(meta, dict) else None
+        raise GraspkitError(
+            f"{path}: trace format {found!r} is not one this graspkit reads "
+            f"({', '.join(READABLE_FORMATS)})"
+        )
     return Trace(table, meta, path)

@@ -1,28 +1,21 @@
-"""The simulated world: MJCF built from code, the MuJoCo backend and the jaw drive."""
+"""The simulated world: scenes composed from parts as MJCF, the MuJoCo backend, depth images.
 
-from graspkit.world.backend import MujocoWorld, truth_columns
-from graspkit.world.drive import JawDrive
-from graspkit.world.flesh import FleshChain, flesh_chain
-from graspkit.world.gripper import JawDriveSpec, ParallelGripperSpec
-from graspkit.world.scene import (
-    MOUNT_SERVO,
-    TRUTH_SENSORS,
-    ObjectPose,
-    SceneOptions,
-    build_scene_xml,
-)
+Only this package (and snapshot rendering) imports MuJoCo; everything above it sees truth
+snapshots and sensor readings.
+"""
+
+from graspkit.world.mjcf import Mjcf, TruthChannel, mjcf_number, mjcf_vector
+from graspkit.world.parts.base import Drive, ScenePart
+from graspkit.world.scene import PhysicsOptions, Scene, compose
 
 __all__ = [
-    "MOUNT_SERVO",
-    "TRUTH_SENSORS",
-    "FleshChain",
-    "JawDrive",
-    "JawDriveSpec",
-    "MujocoWorld",
-    "ObjectPose",
-    "ParallelGripperSpec",
-    "SceneOptions",
-    "build_scene_xml",
-    "flesh_chain",
-    "truth_columns",
+    "Drive",
+    "Mjcf",
+    "PhysicsOptions",
+    "Scene",
+    "ScenePart",
+    "TruthChannel",
+    "compose",
+    "mjcf_number",
+    "mjcf_vector",
 ]

@@ -1,64 +1,84 @@
-"""The MuJoCo backend: one compiled scene, stepping, actuation and truth readout."""
+"""The MuJoCo backend: compile a composed scene, bind its drives, step, read truth.
+
+Generic: it names no part. Ground truth is MuJoCo's own sensors (the parts' truth channels),
+so one copy of ``sensordata`` per step is the whole truth snapshot.
+"""
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
 
-from graspkit.errors import SimulationError, UnknownNameError
-from graspkit.world.scene import MOUNT_SERVO, TRUTH_SENSORS
+from graspkit.errors import InvalidValueError, SimulationError, UnknownNameError
+from graspkit.world.parts.base import Drive
+from graspkit.world.scene import Scene
 
 __all__ = ["MujocoWorld", "truth_columns"]
 
-_COMPONENTS = {3: ("x", "y", "z"), 4: ("w", "x", "y", "z")}
+_COMPONENTS = {3: ("x", "y", "z"), 4: ("w", "x", "y", "z"), 6: ("fx", "fy", "fz", "tx", "ty", "tz")}
 
 
 def truth_columns(model: mujoco.MjModel) -> list[str]:
     """Column names of one truth row (the flattened ``sensordata``)."""
     columns: list[str] = []
-    for i, (name, _, _) in enumerate(TRUTH_SENSORS):
-        dim = int(model.sensor_dim[i])
+    for i in range(model.nsensor):
+        name, dim = model.sensor(i).name, int(model.sensor_dim[i])
         if dim == 1:
             columns.append(name)
         else:
-            columns.extend(f"{name}_{c}" for c in _COMPONENTS[dim])
+            parts = _COMPONENTS.get(dim) or tuple(str(k) for k in range(dim))
+            columns.extend(f"{name}_{c}" for c in parts)
     return columns
 
 
 class MujocoWorld:
-    """A compiled scene with its state.
-
-    Ground truth is read from native MuJoCo sensors, so one copy of ``sensordata`` per
-    step is the whole truth snapshot.
+    """A compiled scene with its state, its drives bound to their actuators.
 
     Args:
-        xml: MJCF text from ``build_scene_xml``.
+        scene: The composed scene.
+
+    Attributes:
+        model: The compiled model.
+        data: Its state.
+        drives: Actuator group -> drive.
+        physics_step: The function that advances the physics by one step (``mujoco.mj_step``);
+            a benchmark may wrap it to record the inputs of every step.
+        initial_truth: The truth snapshot before the first step.
     """
 
-    def __init__(self, xml: str) -> None:
-        self.model = mujoco.MjModel.from_xml_string(xml)
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+        self.model = mujoco.MjModel.from_xml_string(scene.xml)
         self.data = mujoco.MjData(self.model)
         m = self.model
-        self.truth_index = {
-            name: slice(int(m.sensor_adr[i]), int(m.sensor_adr[i] + m.sensor_dim[i]))
-            for i, (name, _, _) in enumerate(TRUTH_SENSORS)
-        }
         self.columns = truth_columns(m)
-        self._motor = m.actuator("jaw_motor").id
-        self._mount = np.array(
-            [m.actuator(n).id for n in ("mount_x", "mount_y", "mount_z", "wrist")]
-        )
-        mount_body = m.body("mount").id
-        self.mount_start_m = np.array(m.body_pos[mount_body], dtype=np.float64)
-        self.object_start_m = np.array(m.body_pos[m.body("object").id], dtype=np.float64)
-        dofs = [int(m.jnt_dofadr[m.joint(j).id]) for j in MOUNT_SERVO]
-        if dofs != list(range(dofs[0], dofs[0] + len(dofs))):
-            raise RuntimeError("mount joints must be consecutive degrees of freedom")
-        self.mount_dofs = slice(dofs[0], dofs[0] + len(dofs))
-        self.mount_damping = -np.array([kv for _, kv in MOUNT_SERVO.values()])
-        self._closure = self.truth_index["jaw_closure_m"].start
-        self._closure_vel = self.truth_index["jaw_closure_vel_m_s"].start
+        self.truth_index = {
+            m.sensor(i).name: slice(int(m.sensor_adr[i]), int(m.sensor_adr[i] + m.sensor_dim[i]))
+            for i in range(m.nsensor)
+        }
+        self.damping = np.zeros(m.nv)  # qfrc_applied = damping * qvel (coefficients negative)
+        for part in scene.parts:
+            for joint, coefficient in part.damping().items():
+                if not (coefficient >= 0 and np.isfinite(coefficient)):
+                    raise InvalidValueError(f"{joint} damping", coefficient, ">= 0")
+                self.damping[self.dof_adr(joint)] = -coefficient
+        self.damped = bool(np.any(self.damping))
+        self.drives: dict[str, Drive] = {}
+        for part in scene.parts:
+            for drive in part.drives():
+                if drive.group in self.drives:
+                    raise InvalidValueError("actuator group", drive.group, "a unique group name")
+                self.drives[drive.group] = drive
+        for drive in self.drives.values():
+            drive.bind(self)
         mujoco.mj_forward(m, self.data)
+        for part in scene.parts:
+            part.initialize(self)
+        mujoco.mj_forward(m, self.data)
+        self.physics_step: Callable[[mujoco.MjModel, mujoco.MjData], None] = mujoco.mj_step
+        self.initial_truth = self.data.sensordata.copy()
 
     @property
     def time_s(self) -> float:
@@ -71,28 +91,34 @@ class MujocoWorld:
         return float(self.model.opt.timestep)
 
     def step(self) -> None:
-        """Advance the physics by one step, with the mount's explicit damping."""
-        d = self.data
-        d.qfrc_applied[self.mount_dofs] = self.mount_damping * d.qvel[self.mount_dofs]
-        mujoco.mj_step(self.model, d)
+        """Advance the physics by one step: drive laws, explicit damping, ``physics_step``."""
+        for drive in self.drives.values():
+            law = drive.law
+            if law is not None:
+                law()
+        if self.damped:
+            np.multiply(self.data.qvel, self.damping, out=self.data.qfrc_applied)
+        self.physics_step(self.model, self.data)
 
-    def set_mount_target(self, xyz_m: np.ndarray, wrist_rad: float) -> None:
-        """Command the wrist-axis position in world [m] and the wrist angle in [rad]."""
-        ctrl = self.data.ctrl
-        ctrl[self._mount[:3]] = xyz_m - self.mount_start_m
-        ctrl[self._mount[3]] = wrist_rad
+    def actuator_id(self, name: str) -> int:
+        """Index of an actuator (``data.ctrl``) by name."""
+        return int(self._lookup(mujoco.mjtObj.mjOBJ_ACTUATOR, name, "actuator"))
 
-    def set_motor_force(self, force_n: float) -> None:
-        """Closing force of the jaw motor, per pad, in [N] (negative opens)."""
-        self.data.ctrl[self._motor] = force_n
+    def joint_id(self, name: str) -> int:
+        """Index of a joint by name."""
+        return int(self._lookup(mujoco.mjtObj.mjOBJ_JOINT, name, "joint"))
 
-    def jaw_closure_m(self) -> float:
-        """Sum of both jaws' travel from fully open, in [m]."""
-        return float(self.data.sensordata[self._closure])
+    def qpos_adr(self, joint: str) -> int:
+        """Index into ``qpos`` of a joint's first coordinate."""
+        return int(self.model.jnt_qposadr[self.joint_id(joint)])
 
-    def jaw_closure_vel_m_s(self) -> float:
-        """Rate of ``jaw_closure_m`` in [m/s]."""
-        return float(self.data.sensordata[self._closure_vel])
+    def dof_adr(self, joint: str) -> int:
+        """Index into ``qvel`` of a joint's first degree of freedom."""
+        return int(self.model.jnt_dofadr[self.joint_id(joint)])
+
+    def body_id(self, name: str) -> int:
+        """Index of a body by name."""
+        return int(self._lookup(mujoco.mjtObj.mjOBJ_BODY, name, "body"))
 
     def column_index(self, column: str) -> int:
         """Index into ``sensordata`` of one truth column (e.g. ``"object_in_palm_z"``)."""
@@ -103,10 +129,19 @@ class MujocoWorld:
 
     def truth(self, name: str) -> np.ndarray:
         """The current value of one truth channel (a view; copy it to keep it)."""
-        view: np.ndarray = self.data.sensordata[self.truth_index[name]]
+        try:
+            view: np.ndarray = self.data.sensordata[self.truth_index[name]]
+        except KeyError:
+            raise UnknownNameError("truth channel", name, self.truth_index) from None
         return view
 
     def check_finite(self) -> None:
         """Raise ``SimulationError`` if the state has diverged."""
         if not (np.all(np.isfinite(self.data.qpos)) and np.all(np.isfinite(self.data.qvel))):
             raise SimulationError(f"physics diverged at t = {self.time_s:.3f} s")
+
+    def _lookup(self, kind: mujoco.mjtObj, name: str, what: str) -> int:
+        index = mujoco.mj_name2id(self.model, kind, name)
+        if index < 0:
+            raise UnknownNameError(what, name, ())
+        return int(index)

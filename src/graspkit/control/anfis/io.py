@@ -13,13 +13,12 @@ Floats are written with ``repr`` precision, so a round trip is exact.
 from __future__ import annotations
 
 import json
-import os
-import uuid
 from pathlib import Path
 from typing import Any, NoReturn
 
 from graspkit.control.anfis.model import AnfisModel, AnfisRule
 from graspkit.errors import GraspkitError, InvalidValueError
+from graspkit.trace.atomic import atomic_text
 
 __all__ = ["FORMAT", "ModelFileError", "from_dict", "load_model", "save_model", "to_dict"]
 
@@ -112,7 +111,7 @@ def from_dict(data: object, source: str = "<dict>") -> AnfisModel:
 
 
 def save_model(model: AnfisModel, path: str | Path) -> Path:
-    """Write ``model`` as JSON to ``path`` atomically (temporary file, then ``os.replace``).
+    """Write ``model`` as JSON to ``path`` atomically (temporary file, then a rename).
 
     Args:
         model: The model to save.
@@ -121,22 +120,7 @@ def save_model(model: AnfisModel, path: str | Path) -> Path:
     Returns:
         The path written.
     """
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(to_dict(model), indent=2, allow_nan=False) + "\n"
-    tmp = target.with_name(f".{target.name}.{uuid.uuid4().hex}.tmp")
-    # os.open (not mkstemp) so the file gets the usual umask-governed permissions.
-    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, target)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return target
+    return atomic_text(path, json.dumps(to_dict(model), indent=2, allow_nan=False) + "\n")
 
 
 def load_model(path: str | Path) -> AnfisModel:

@@ -14,6 +14,7 @@ from graspkit.experiments.slip_anfis.reproduce import (
     work_units,
     write_figures,
 )
+from graspkit.trace.atomic import atomic_text
 
 __all__ = ["EXPERIMENT", "SlipAnfisReport", "reproduce"]
 
@@ -114,10 +115,9 @@ def _tables(report: SlipAnfisReport) -> list[TextTable]:
 
 def _write(report: SlipAnfisReport, folder: Path) -> list[Path]:
     paths = write_figures(report, folder)
-    data = folder / "slip_anfis.json"
-    tmp = data.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(report.to_dict(), indent=2, allow_nan=False) + "\n", "utf-8")
-    tmp.replace(data)
+    data = atomic_text(
+        folder / "slip_anfis.json", json.dumps(report.to_dict(), indent=2, allow_nan=False) + "\n"
+    )
     return [*paths, data]
 
 

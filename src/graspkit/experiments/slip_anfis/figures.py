@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 
-from graspkit.episode.routine import PHASE_CODES, Phase
+from graspkit.episode.phases import PHASE_CODES, Phase
 from graspkit.experiments.slip_anfis.pull import PullTrial
 from graspkit.experiments.slip_anfis.trials import ControlTrial
 from graspkit.slip.detector import THRESHOLD_V

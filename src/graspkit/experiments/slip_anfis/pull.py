@@ -17,7 +17,7 @@ import numpy as np
 from graspkit.catalog.spec import ObjectSpec
 from graspkit.control.hold import ForceThenHold
 from graspkit.episode.inputs import StringPull
-from graspkit.episode.routine import PHASE_CODES, Phase
+from graspkit.episode.phases import PHASE_CODES, Phase
 from graspkit.episode.runner import EpisodeResult, EpisodeSetup, run_episode
 from graspkit.rigs.slip_anfis import SLIP_ANFIS
 from graspkit.slip.detector import SlipDetector
@@ -83,10 +83,9 @@ def offline_detection(
     result: EpisodeResult, slip: str = "slip", force: str = "force_r"
 ) -> Detections:
     """Feed a trial's slip and force samples through a fresh ``SlipDetector``."""
-    names = [s.name for s in result.sensors]
-    i, j = names.index(slip), names.index(force)
+    i, j = result.channels.index(slip), result.channels.index(force)
     rows = np.flatnonzero(result.fresh[:, i])
-    rate = result.sensors[i].rate_hz
+    rate = next(s.rate_hz for s in result.sensors if slip in s.channels)
     detector = SlipDetector(sample_s=1.0 / rate)
     times, details, flags = [], [], []
     for row in rows:

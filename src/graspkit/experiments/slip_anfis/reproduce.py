@@ -17,7 +17,7 @@ from graspkit.experiments.slip_anfis.trials import (
     fruit_trial,
     minimum_force,
 )
-from graspkit.trace.format import jsonable
+from graspkit.trace.jsonable import jsonable
 
 __all__ = [
     "PAPER",

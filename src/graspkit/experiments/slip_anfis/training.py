@@ -13,15 +13,24 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from graspkit.catalog import load_catalog
 from graspkit.control.anfis import AnfisModel, TrainingHistory, fit_anfis
-from graspkit.episode.routine import PHASE_CODES, Phase
+from graspkit.episode.phases import PHASE_CODES, Phase
+from graspkit.errors import GraspkitError
 from graspkit.experiments.slip_anfis.trials import ControlTrial, fruit_trial, minimum_force
 
-__all__ = ["TRAINING_OBJECTS", "TrainingSet", "collect_training_set", "steps_of", "train_anfis"]
+__all__ = [
+    "TRAINING_OBJECTS",
+    "TrainingSet",
+    "collect_training_set",
+    "steps_of",
+    "train_and_save",
+    "train_anfis",
+]
 
 TRAINING_OBJECTS = ("tomato", "apple", "potato", "green_pepper", "milk_box", "elastic_ball")
 
@@ -94,3 +103,41 @@ def train_anfis(
     return fit_anfis(
         data.inputs, data.outputs, ("F", "dwt"), output_name="delta_d", radius=radius, epochs=epochs
     )
+
+
+def train_and_save(
+    objects: Sequence[str],
+    seeds: int,
+    radius: float,
+    out: str | Path,
+    progress: Callable[[str, int], None] | None = None,
+) -> dict[str, object]:
+    """Collect the training set, train, save the model to ``out``; a summary beside the preset.
+
+    Raises:
+        UnknownNameError: An object not in the catalog (before any simulation).
+        GraspkitError: Too few slip steps to train on.
+    """
+    from graspkit.control.anfis import save_model, seed003_model
+
+    catalog = load_catalog()
+    for name in objects:
+        catalog[name]  # unknown names fail before any simulation
+    data = collect_training_set(objects, seeds, progress)
+    if data.outputs.size < 4:
+        raise GraspkitError(
+            f"only {data.outputs.size} slip steps from {data.successful} successful trials; "
+            "run more --seeds or objects"
+        )
+    model, history = train_anfis(data, radius)
+    save_model(model, out)
+    preset = seed003_model().predict_batch(data.inputs)
+    return {
+        "model": str(out),
+        "samples": int(data.outputs.size),
+        "trials": data.trials,
+        "successful_trials": data.successful,
+        "rules": model.n_rules,
+        "train_rmse_mm": float(history.train_rmse[history.best_epoch]),
+        "preset_rmse_mm": float(np.sqrt(np.mean((preset - data.outputs) ** 2))),
+    }

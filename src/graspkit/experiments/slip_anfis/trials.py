@@ -25,12 +25,11 @@ from graspkit.episode.config import EpisodeConfig
 from graspkit.episode.disturbance import Disturbance
 from graspkit.episode.inputs import AddedMass, HandAway
 from graspkit.episode.min_force import find_min_force
-from graspkit.episode.routine import PHASE_CODES, Phase
-from graspkit.episode.runner import EpisodeResult, EpisodeSetup, run_episode
-from graspkit.rigs.base import Rig
+from graspkit.episode.phases import PHASE_CODES, Phase
+from graspkit.episode.runner import EpisodeResult, EpisodeSetup, ObjectPose, run_episode
+from graspkit.rigs.jaw import JawRig
 from graspkit.rigs.slip_anfis import SLIP_ANFIS
-from graspkit.trace.format import jsonable
-from graspkit.world.scene import ObjectPose
+from graspkit.trace.jsonable import jsonable
 
 __all__ = ["COIN_TIMES_S", "ControlTrial", "cup_trial", "fruit_trial", "minimum_force"]
 
@@ -91,7 +90,7 @@ class ControlTrial:
         return summary
 
 
-def minimum_force(obj: ObjectSpec, seed: int = 0, rig: Rig = SLIP_ANFIS) -> float:
+def minimum_force(obj: ObjectSpec, seed: int = 0, rig: JawRig = SLIP_ANFIS) -> float:
     """The object's minimum grip force on the rig, the seed 003 way (sec. 2.4)."""
     return find_min_force(rig, obj, rig.config, seed).min_force_n
 
@@ -101,7 +100,7 @@ def fruit_trial(
     seed: int = 0,
     f_min_n: float | None = None,
     hold_s: float = 8.0,
-    rig: Rig = SLIP_ANFIS,
+    rig: JawRig = SLIP_ANFIS,
     controller: str = "anfis",
 ) -> ControlTrial:
     """A fruit placed between the fingers at 1.2 N, then released by the hand (1.6 s later,
@@ -127,7 +126,7 @@ def cup_trial(seed: int = 0, f_min_n: float | None = None, initial_n: float = 0.
 
 
 def _trial(
-    rig: Rig,
+    rig: JawRig,
     controller_name: str,
     obj: ObjectSpec,
     config: EpisodeConfig,

@@ -16,7 +16,6 @@ import math
 from dataclasses import dataclass
 
 from graspkit.catalog.spec import ObjectSpec
-from graspkit.world.gripper import ParallelGripperSpec
 
 __all__ = ["FleshChain", "flesh_chain"]
 
@@ -50,15 +49,19 @@ class FleshChain:
         return self.c_b_n_s_per_m / (self.k_a_n_per_m + self.k_b_n_per_m)
 
 
-def flesh_chain(gripper: ParallelGripperSpec, obj: ObjectSpec) -> FleshChain:
+def flesh_chain(pad_stiffness_n_per_m: float, obj: ObjectSpec) -> FleshChain:
     """Combine the pad backing with the object's flesh (instantaneous k0, relaxed r*k0, tau).
 
     The flesh alone is a Kelvin-form solid: k0 in series with (k_b || c), with
     ``k_b = k0 r / (1 - r)`` so that the relaxed stiffness is ``r k0``, and
     ``c = tau (k0 + k_b)`` so that its own relaxation time is tau. The pad backing adds in
     series to the instantaneous spring.
+
+    Args:
+        pad_stiffness_n_per_m: Stiffness of the pad's rubber and foam backing in [N/m].
+        obj: The object, for its flesh.
     """
-    k_pad = gripper.pad_stiffness_n_per_m
+    k_pad = pad_stiffness_n_per_m
     k0 = obj.stiffness_n_per_m
     k_a = k_pad if math.isinf(k0) else 1.0 / (1.0 / k_pad + 1.0 / k0)
     if obj.relaxed_fraction >= 1.0:

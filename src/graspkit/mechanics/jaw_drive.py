@@ -1,13 +1,61 @@
-"""Actuator model of the jaw drive: grip command -> motor force, every physics step."""
+"""Actuator model of the parallel jaw drive: grip command -> motor force, every physics step."""
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from graspkit.control.command import DriveMode, GripCommand
-from graspkit.world.gripper import ParallelGripperSpec
+from graspkit.errors import InvalidValueError
 
-__all__ = ["JawDrive"]
+__all__ = ["JawDrive", "JawDriveSpec"]
+
+
+@dataclass(frozen=True)
+class JawDriveSpec:
+    """Motor, gearing and servo firmware that move both jaws.
+
+    Attributes:
+        max_force_n: Largest per-pad squeeze force the motor can hold, in [N].
+        link_length_m: Driving link L2 of the parallel linkage in [m] (seed 001, sec. 3.3).
+        theta_open_rad: Link angle at full opening in [rad]; the stroke then spans
+            ``x = L2 (sin(theta) - sin(theta_open))`` (seed 001, eqs. 43-44, 51).
+        max_motor_speed_rad_s: Motor speed limit in [rad/s].
+        servo_kp_n_per_m: Position-loop stiffness of the servo firmware, per jaw, in [N/m].
+        servo_kd_n_s_per_m: Position-loop damping, per jaw, in [N s/m].
+        close_speed_m_s: Jaw speed while closing onto the object, per jaw, in [m/s].
+        open_speed_m_s: Jaw speed while releasing, per jaw, in [m/s].
+        jaw_armature_kg: Motor inertia reflected to one jaw's travel, J of seed 001 eq. 45,
+            in [kg].
+        jaw_damping_n_s_per_m: Viscous loss b of seed 001 eq. 45 at one jaw, in [N s/m].
+    """
+
+    max_force_n: float = 15.0  # assumed: covers seed 000's heaviest grasp (tea pot, 11.2 N)
+    link_length_m: float = 0.040  # seed 001, sec. 3.3: L1 = L2 = 40 mm
+    theta_open_rad: float = -math.pi / 6  # assumed: stroke from -30 deg to +30 deg
+    max_motor_speed_rad_s: float = 6.0  # assumed: hobby servo, 0.17 s per 60 deg
+    servo_kp_n_per_m: float = 50_000.0  # assumed
+    servo_kd_n_s_per_m: float = 100.0  # assumed: explicit term, kept below 2 m/dt
+    close_speed_m_s: float = 0.010  # assumed
+    open_speed_m_s: float = 0.020  # assumed
+    jaw_armature_kg: float = 0.2  # assumed
+    jaw_damping_n_s_per_m: float = 20.0  # assumed
+
+    def __post_init__(self) -> None:
+        for name in (
+            "max_force_n",
+            "link_length_m",
+            "max_motor_speed_rad_s",
+            "servo_kp_n_per_m",
+            "servo_kd_n_s_per_m",
+            "close_speed_m_s",
+            "open_speed_m_s",
+            "jaw_armature_kg",
+            "jaw_damping_n_s_per_m",
+        ):
+            value = getattr(self, name)
+            if not (isinstance(value, int | float) and 0 < value < math.inf):
+                raise InvalidValueError(f"gripper.drive.{name}", value, "a positive number")
 
 
 class JawDrive:
@@ -20,16 +68,20 @@ class JawDrive:
     motor's limit. Positions are per jaw, from fully open.
 
     Args:
-        gripper: Geometry and drive parameters.
+        spec: Motor, gearing and servo parameters.
+        stroke_per_jaw_m: Travel of one jaw from fully open to closed, in [m].
+        max_opening_m: Jaw separation when fully open, in [m].
         timestep_s: Physics step in [s].
     """
 
-    def __init__(self, gripper: ParallelGripperSpec, timestep_s: float) -> None:
-        self.spec = gripper.drive
-        self.stroke_m = gripper.stroke_per_jaw_m
-        self.max_opening_m = gripper.max_opening_m
+    def __init__(
+        self, spec: JawDriveSpec, stroke_per_jaw_m: float, max_opening_m: float, timestep_s: float
+    ) -> None:
+        self.spec = spec
+        self.stroke_m = stroke_per_jaw_m
+        self.max_opening_m = max_opening_m
         self.dt = timestep_s
-        self.command = GripCommand(DriveMode.WIDTH, gripper.max_opening_m)
+        self.command = GripCommand(DriveMode.WIDTH, max_opening_m)
         self.target_m = 0.0
         self.force_n = 0.0
         spec = self.spec

@@ -1,4 +1,4 @@
-"""Headless snapshot of the scene (MuJoCo's renderer; MUJOCO_GL=egl without a screen)."""
+"""Headless snapshot of a scene (MuJoCo's renderer; MUJOCO_GL=egl without a screen)."""
 
 from __future__ import annotations
 
@@ -7,24 +7,28 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from graspkit.episode.runner import EpisodeResult
 from graspkit.errors import GraspkitError
 
 __all__ = ["render_snapshot"]
 
 
 def render_snapshot(
-    result: EpisodeResult, path: str | Path, width: int = 640, height: int = 480
+    scene_xml: str,
+    qpos: np.ndarray | None,
+    path: str | Path,
+    width: int = 640,
+    height: int = 480,
 ) -> Path:
-    """Render the state saved at the end of the lift (or the last state) from the front camera.
+    """Render a state of a scene (its initial state if ``qpos`` is None) from the ``front``
+    camera as a PNG.
 
     Raises:
         GraspkitError: No OpenGL context could be made (set ``MUJOCO_GL=egl`` or ``osmesa``).
     """
-    model = mujoco.MjModel.from_xml_string(result.scene_xml)
+    model = mujoco.MjModel.from_xml_string(scene_xml)
     data = mujoco.MjData(model)
-    if result.snapshot_qpos is not None:
-        data.qpos[:] = result.snapshot_qpos
+    if qpos is not None:
+        data.qpos[:] = qpos
     mujoco.mj_forward(model, data)
     try:
         renderer = mujoco.Renderer(model, height, width)

@@ -1,0 +1,336 @@
+"""Rigs of parallel-jaw grippers on the x-y-z-wrist mount (seed 001's gripper, seed 003's
+end-effector): one preset class, its scene from parts and its routine from one config.
+
+Frames: world z up, table top at z = 0. The gripper squeezes along y; the mount origin is the
+wrist axis (about y), ``wrist_to_pad_m`` above the pad centres.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from graspkit.catalog import Catalog, load_catalog
+from graspkit.control.base import Controller
+from graspkit.control.command import JAW, DriveMode, GripCommand
+from graspkit.episode.config import EpisodeConfig
+from graspkit.episode.labels import LabelRule
+from graspkit.episode.motions import Ramp, Swing
+from graspkit.episode.phases import Phase
+from graspkit.episode.runner import Episode, EpisodeResult, EpisodeSetup
+from graspkit.episode.segments import ControllerFinished, ReadingAtLeast, Routine, Segment
+from graspkit.errors import InvalidValueError, UnknownNameError
+from graspkit.rigs.base import ControllerFactory, RigSupport
+from graspkit.sensors.base import Sensor
+from graspkit.world.grippers.parallel import ParallelGripperSpec, ParallelJaws
+from graspkit.world.parts import CarriageMount, PlacedObject, PlacedObjects, SupportHand, Table
+from graspkit.world.parts.base import ScenePart
+from graspkit.world.parts.objects import quat_about_z
+from graspkit.world.scene import PhysicsOptions, compose
+
+__all__ = ["GRASP_PHASES", "MIN_FORCE_PHASES", "JawRig", "SceneOptions", "jaw_routine"]
+
+GRASP_PHASES = (
+    Phase.APPROACH,
+    Phase.CLOSE,
+    Phase.SQUEEZE,
+    Phase.SMALL_LIFT,
+    Phase.LIFT,
+    Phase.HOLD,
+    Phase.SHAKE,
+    Phase.RELEASE,
+)
+MIN_FORCE_PHASES = (
+    Phase.APPROACH,
+    Phase.CLOSE,
+    Phase.SQUEEZE,
+    Phase.SMALL_LIFT,
+    Phase.LIFT,
+    Phase.HOLD,
+    Phase.SEARCH,
+    Phase.RELEASE,
+)
+_AFTER_CONTACT = ("contact",)  # nothing to hold without contact: skip to the release
+
+
+@dataclass(frozen=True)
+class SceneOptions:
+    """Scene settings of a jaw rig beyond the shared solver settings.
+
+    Attributes:
+        table_friction: Coulomb coefficient of the table top.
+        contact_timeconst_s: Pad-contact solref time constant in [s] (at least 2 steps).
+        object_gravcomp: Fraction of the object's weight cancelled (1: it floats).
+        hand: Put a hand (part ``hand``, group ``hand``) under the object at
+            ``ObjectPose.support_z_m``; it can be taken away (seed 003, sec. 3.2).
+    """
+
+    table_friction: float = 0.5  # assumed
+    contact_timeconst_s: float = 0.004  # assumed: two physics steps
+    object_gravcomp: float = 0.0
+    hand: bool = False
+
+
+def jaw_routine(
+    config: EpisodeConfig,
+    phases: tuple[Phase, ...],
+    grasp_z_m: float,
+    grip_channels: tuple[str, ...],
+    gripper: ParallelGripperSpec,
+) -> Routine:
+    """The segments of a jaw rig's routine, from its config. The mount's set-points are world
+    positions, held over each step from its start (a zero-order hold of the path).
+
+    Args:
+        config: Timing and motion.
+        phases: Which phases, in order.
+        grasp_z_m: Height of the wrist axis at grasp height in [m].
+        grip_channels: The force channels whose reading ends the close on contact.
+        gripper: For the jaw speeds.
+    """
+    c, drive = config, gripper.drive
+    close = drive.close_speed_m_s / drive.link_length_m
+    release = -drive.open_speed_m_s / drive.link_length_m
+    build: dict[Phase, Callable[[], Segment]] = {
+        Phase.APPROACH: lambda: Segment(
+            Phase.APPROACH,
+            c.approach_s,
+            motions={"mount.z": Ramp(to=grasp_z_m, sampled="start")},
+            commands={JAW: GripCommand(DriveMode.WIDTH, gripper.max_opening_m)},
+        ),
+        Phase.CLOSE: lambda: Segment(
+            Phase.CLOSE,
+            c.close_timeout_s,
+            commands={JAW: GripCommand(DriveMode.MOTOR_SPEED, close)},
+            until=ReadingAtLeast(grip_channels, c.contact_threshold_n),
+        ),
+        Phase.SQUEEZE: lambda: _held(Phase.SQUEEZE, c.squeeze_s),
+        Phase.SMALL_LIFT: lambda: _held(Phase.SMALL_LIFT, c.small_lift_s, c.small_lift_m),
+        Phase.LIFT: lambda: _held(Phase.LIFT, c.lift_s, c.lift_m),
+        Phase.HOLD: lambda: _held(Phase.HOLD, c.hold_s),
+        Phase.SHAKE: lambda: Segment(
+            Phase.SHAKE,
+            c.shake_swings * c.shake_period_s,
+            motions={
+                "wrist.angle": Swing(
+                    math.radians(c.shake_amplitude_deg), c.shake_period_s, sampled="start"
+                )
+            },
+            controlled=True,
+            requires=_AFTER_CONTACT,
+        ),
+        Phase.SEARCH: lambda: Segment(
+            Phase.SEARCH,
+            c.search_timeout_s,
+            controlled=True,
+            until=ControllerFinished(),
+            requires=_AFTER_CONTACT,
+        ),
+        Phase.RELEASE: lambda: Segment(
+            Phase.RELEASE,
+            c.release_s,
+            commands={JAW: GripCommand(DriveMode.MOTOR_SPEED, release)},
+        ),
+    }
+    unknown = [p for p in phases if p not in build]
+    if unknown:
+        raise UnknownNameError("phase", str(unknown[0]), [str(p) for p in build])
+    return tuple(build[p]() for p in phases)
+
+
+def _held(phase: Phase, duration_s: float, rise_m: float = 0.0) -> Segment:
+    motions = {"mount.z": Ramp(by=rise_m, sampled="start")} if rise_m else {}
+    return Segment(phase, duration_s, motions=motions, controlled=True, requires=_AFTER_CONTACT)
+
+
+@dataclass(frozen=True)
+class JawRig:
+    """Everything that is the same from one episode of a jaw system to the next.
+
+    Attributes:
+        name: Registry name.
+        description: One line for listings.
+        source: The seed paper(s) it follows.
+        gripper: Gripper geometry and drive.
+        make_sensors: Builds (and calibrates) the rig's sensors from a seeded generator.
+        grip_sensors: Channels whose mean is the grip-force estimate controllers see.
+        controllers: Controller name -> factory(force_n, options, max_force_n).
+        default_controller: Used when none is named.
+        default_force_n: Force (target, constant or initial) when none is given, in [N].
+        controller_forces: Per-controller defaults that replace ``default_force_n``.
+        config: The rig's routine preset (time step, phases' timing).
+        scene: The rig's scene settings (the time step comes from ``config``).
+        commands: CLI commands it answers.
+        example_object: An object of the catalog it grasps well.
+    """
+
+    name: str
+    description: str
+    source: str
+    gripper: ParallelGripperSpec
+    make_sensors: Callable[[np.random.Generator], list[Sensor]]
+    grip_sensors: tuple[str, ...]
+    controllers: Mapping[str, ControllerFactory]
+    default_controller: str
+    default_force_n: float
+    config: EpisodeConfig = field(default_factory=EpisodeConfig)
+    controller_forces: Mapping[str, float] = field(default_factory=dict)
+    scene: SceneOptions = field(default_factory=SceneOptions)
+    commands: frozenset[str] = frozenset({"grasp", "min-force"})
+    example_object: str = "tomato"
+
+    @property
+    def supports(self) -> RigSupport:
+        """Grasps with a force set-point; ``--set`` on objects, routine and controller."""
+        return RigSupport(
+            commands=self.commands,
+            max_force_n=self.gripper.drive.max_force_n,
+            set_prefixes=frozenset({"object", "episode", "controller"}),
+        )
+
+    def controller(
+        self,
+        name: str | None = None,
+        force_n: float | None = None,
+        options: Mapping[str, str] | None = None,
+        max_force_n: float | None = None,
+    ) -> Controller:
+        """Build a controller of this rig.
+
+        Raises:
+            UnknownNameError: The rig has no controller of that name.
+            InvalidValueError: The force is outside the gripper's range.
+        """
+        name = name or self.default_controller
+        if name not in self.controllers:
+            raise UnknownNameError("controller", name, self.controllers, f"for rig {self.name!r}")
+        force = (
+            self.controller_forces.get(name, self.default_force_n) if force_n is None else force_n
+        )
+        self.check_force(force)
+        limit = self.gripper.drive.max_force_n
+        cap = limit if max_force_n is None else min(max_force_n, limit)
+        return self.controllers[name](force, options or {}, cap)
+
+    def check_force(self, force_n: float) -> None:
+        """Raise unless ``0 < force_n <= max force`` of the gripper."""
+        limit = self.gripper.drive.max_force_n
+        if not 0 < force_n <= limit:
+            raise InvalidValueError(
+                "force", force_n, f"a force in (0, {limit:g}] N for rig {self.name!r}"
+            )
+
+    def catalog(self, extra: str | Path | None = None) -> Catalog:
+        """The built-in object catalog, plus a user's file."""
+        return load_catalog(extra)
+
+    def build(self, setup: EpisodeSetup) -> Episode:
+        """Scene (table, mount, jaws, object, hand), sensors, routine and label rule.
+
+        Raises:
+            InvalidValueError: The object does not fit between the open jaws.
+        """
+        obj, gripper = setup.obj, self.gripper
+        config: EpisodeConfig = setup.config if setup.config is not None else self.config
+        options: SceneOptions = setup.scene if setup.scene is not None else self.scene
+        build_rng, noise_rng, perception_rng = (
+            np.random.default_rng(s) for s in np.random.SeedSequence(setup.seed).spawn(3)
+        )
+        pose = setup.pose
+        support = pose.support_z_m
+        grasp_z = max(
+            support + obj.half_height_m, gripper.pad_half_size_m[2] + config.grasp_clearance_m
+        )
+        estimate = np.array([pose.x_m, pose.y_m]) + (
+            config.perception_noise_m * perception_rng.standard_normal(2)
+        )
+        start = (
+            float(estimate[0]),
+            float(estimate[1]),
+            support
+            + 2 * obj.half_height_m
+            + gripper.pad_half_size_m[2]
+            + 0.03
+            + gripper.wrist_to_pad_m,
+        )
+        parts: list[ScenePart] = [
+            Table(options.table_friction),
+            CarriageMount(start),
+            ParallelJaws(gripper, obj, options.contact_timeconst_s, config.timestep_s),
+            PlacedObjects(
+                [
+                    PlacedObject(
+                        obj, pose.x_m, pose.y_m, quat_about_z(pose.yaw_rad), obj.half_height_m
+                    )
+                ],
+                base_z_m=support,
+                gravcomp=options.object_gravcomp,
+            ),
+        ]
+        if options.hand:
+            parts.append(SupportHand(pose.x_m, pose.y_m, support))
+        scene = compose(
+            f"graspkit-{self.name}-{obj.name}", parts, PhysicsOptions(config.timestep_s)
+        )
+        sensors = [*self.make_sensors(build_rng), *setup.instruments]
+        channels = [c for s in sensors for c in s.channels]
+        missing = [g for g in self.grip_sensors if g not in channels]
+        if missing:
+            raise InvalidValueError("rig.grip_sensors", missing, f"channels among {channels}")
+        phases = setup.phases or GRASP_PHASES
+        routine = jaw_routine(
+            config, phases, grasp_z + gripper.wrist_to_pad_m, self.grip_sensors, gripper
+        )
+        rule = LabelRule(
+            finger_forces=("pad_l_force_n", "pad_r_force_n"),
+            rise_m=0.5 * (config.small_lift_m + config.lift_m),
+        )
+        facts = {
+            "friction": obj.friction,
+            "surface": obj.surface,
+            "object_half_width_m": obj.grasp_width_m / 2,
+            "pad_half_size_m": gripper.pad_half_size_m,
+            "timestep_s": config.timestep_s,
+        }
+        return Episode(
+            setup=setup,
+            scene=scene,
+            sensors=sensors,
+            routine=routine,
+            labels=rule,
+            grip_channels=self.grip_sensors,
+            facts=facts,
+            noise_rng=noise_rng,
+            meta={
+                "config": dataclasses.asdict(config),
+                "scene_options": dataclasses.asdict(options),
+            },
+        )
+
+    def figure(self, result: EpisodeResult, path: Path) -> Path:
+        """Pad force, command and object height against time, phases shaded."""
+        from graspkit.report.figure import plot_episode
+
+        return plot_episode(result, path)
+
+    def describe(self) -> dict[str, object]:
+        """Sensors, controllers and force range for listings."""
+        sensors = self.make_sensors(np.random.default_rng(0))
+        return {
+            "name": self.name,
+            "source": self.source,
+            "description": self.description,
+            "sensors": [c for s in sensors for c in s.channels],
+            "controllers": list(self.controllers),
+            "default_controller": self.default_controller,
+            "default_force_n": {
+                c: self.controller_forces.get(c, self.default_force_n) for c in self.controllers
+            },
+            "max_force_n": self.gripper.drive.max_force_n,
+            "commands": sorted(self.commands),
+        }

@@ -1,0 +1,136 @@
+"""Force sensors as mounted on a rig: a transduction chain, its calibration, a sample rate."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from graspkit.errors import InvalidValueError
+from graspkit.sensors.calibration import Calibration, calibrate
+from graspkit.sensors.chain import ForceSensorChain
+from graspkit.sensors.presets import SEED001_TABLE2_GRAMS, fsr_seed001
+from graspkit.sensors.transducers import GRAM_FORCE_N
+
+__all__ = ["ForceSensorUnit", "calibrated_force_sensor", "calibrated_fsr", "describe_chain"]
+
+
+@dataclass(frozen=True)
+class ForceSensorUnit:
+    """A force sensor: transduction chain plus the calibration fitted for this unit.
+
+    Attributes:
+        name: Sensor and channel name, e.g. ``"fsr_l"``.
+        truth: Truth channel of the force it feels, e.g. ``"pad_l_force_n"``.
+        chain: Force -> counts.
+        calibration: Counts -> force.
+        rate_hz: Sample rate in [Hz].
+    """
+
+    name: str
+    truth: str
+    chain: ForceSensorChain
+    calibration: Calibration
+    rate_hz: float = 100.0  # assumed: Arduino-class ADC polling
+    _force_of_counts: list[float | None] = dataclasses.field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if not self.rate_hz > 0:
+            raise InvalidValueError(f"{self.name}.rate_hz", self.rate_hz, "a positive rate in Hz")
+        # Counts are integers, so the calibration is exactly a lookup table (as firmware has),
+        # filled on first use of each code.
+        object.__setattr__(self, "_force_of_counts", [None] * self.chain.adc.levels)
+
+    @property
+    def channels(self) -> tuple[str, ...]:
+        """One channel, the sensor's name."""
+        return (self.name,)
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        """Newtons."""
+        return ("N",)
+
+    @property
+    def truth_columns(self) -> tuple[str, ...]:
+        """The one truth column it reads."""
+        return (self.truth,)
+
+    def reset(self, facts: Mapping[str, object]) -> None:
+        """Stateless: nothing to reset."""
+
+    def sample(
+        self, truth: np.ndarray, rng: np.random.Generator
+    ) -> tuple[tuple[int], tuple[float]]:
+        """Counts and calibrated force in [N] for a true force ``truth[0]`` in [N]."""
+        counts = self.chain.counts(float(truth[0]), rng)
+        force = self._force_of_counts[counts]
+        if force is None:
+            force = self._force_of_counts[counts] = self.calibration.force_n(counts)
+        return (counts,), (force,)
+
+    def describe(self) -> dict[str, object]:
+        """Parameters for the trace metadata."""
+        return {
+            "kind": "force",
+            "truth": self.truth,
+            "rate_hz": self.rate_hz,
+            "chain": describe_chain(self.chain),
+            "calibration": self.calibration.to_dict(),
+        }
+
+
+def calibrated_force_sensor(
+    name: str,
+    truth: str,
+    chain: ForceSensorChain,
+    loads_n: npt.ArrayLike,
+    rng: np.random.Generator,
+    kind: str = "power-law",
+    rate_hz: float = 100.0,
+) -> ForceSensorUnit:
+    """A force sensor calibrated as a lab would: known loads, averaged readings, a fit.
+
+    Args:
+        name: Sensor name.
+        truth: Truth channel it reads.
+        chain: The unit's transduction chain.
+        loads_n: Calibration loads in [N].
+        rng: Draws the calibration readings' noise.
+        kind: ``"power-law"`` (seed 001, eq. 38) or ``"linear"`` (seed 000, eq. 17).
+        rate_hz: Sample rate in [Hz].
+    """
+    return ForceSensorUnit(name, truth, chain, calibrate(chain, loads_n, rng, kind=kind), rate_hz)
+
+
+def calibrated_fsr(
+    name: str,
+    truth: str,
+    rng: np.random.Generator,
+    unit_variation: float = 0.05,
+    rate_hz: float = 100.0,
+) -> ForceSensorUnit:
+    """A seed 001 FSR with its own part-to-part spread, calibrated on Table 2's loads.
+
+    Args:
+        name: Sensor name.
+        truth: Truth channel it reads.
+        rng: Draws the unit's deviation and the calibration readings.
+        unit_variation: Log-normal spread of ``a`` between units (assumed 5 %).
+        rate_hz: Sample rate in [Hz].
+    """
+    chain = fsr_seed001(a_scale=float(np.exp(unit_variation * rng.standard_normal())))
+    loads = SEED001_TABLE2_GRAMS * GRAM_FORCE_N
+    return calibrated_force_sensor(name, truth, chain, loads, rng, rate_hz=rate_hz)
+
+
+def describe_chain(chain: ForceSensorChain) -> dict[str, object]:
+    """A chain's transducer, circuit and ADC for the trace metadata."""
+    return {
+        "transducer": {"type": type(chain.transducer).__name__, **vars(chain.transducer)},
+        "circuit": {"type": type(chain.circuit).__name__, **vars(chain.circuit)},
+        "adc": {"bits": chain.adc.bits, "vref_v": chain.adc.vref_v, "noise_v": chain.adc.noise_v},
+    }
