@@ -28,6 +28,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/runner_vs_mj_step.py
 	$(BIN)/python benchmarks/slip_detector_anfis.py
 	$(BIN)/python benchmarks/soft_skin.py
+	$(BIN)/python benchmarks/startup.py
 
 $(STAMP): pyproject.toml | system-deps
 	$(PYTHON) -m venv $(VENV)

@@ -1,88 +1,99 @@
-"""Steps per second of the full episode runner against bare ``mj_step`` on the same scene.
+"""Steps per second of the engine against bare ``mj_step`` on the same scene, for every rig.
 
-One run: (1) the runner does a whole episode (sensors, controller, drive, trace buffers);
-(2) the same episode again while recording every step's ``ctrl`` and ``qfrc_applied``;
-(3) a bare loop replays those inputs through ``mj_step`` on a fresh copy of the scene, so
-both loops see the same contacts. Ratio = runner steps/s / bare steps/s (target >= 0.7).
+One run per rig (its example object, default controller): (1) the engine runs the episode
+while a wrapper on the world's own ``physics_step`` records every step's ``ctrl`` and
+``qfrc_applied`` and the state it starts from; (2) a bare loop replays those inputs through
+``mj_step`` from that state on a fresh copy of the scene, so both loops see the same contacts;
+(3) engine and bare loop are timed interleaved, best of ``--repeats``. Ratio = engine steps/s
+over bare steps/s (the engine's time includes compiling the scene and labelling the episode).
 
-Usage: python benchmarks/runner_vs_mj_step.py [--repeats 3] [--objects tomato wooden_block]
+Usage: python benchmarks/runner_vs_mj_step.py [--repeats 5] [--rigs parallel soft-skin] [--tiny]
 """
 
 from __future__ import annotations
 
 import argparse
 import time
-from unittest import mock
 
 import mujoco
 import numpy as np
 
-from graspkit.catalog import load_catalog
-from graspkit.episode import EpisodeSetup, run_episode
-from graspkit.episode import runner as runner_module
+from graspkit.episode.runner import Episode, EpisodeSetup, simulate
 from graspkit.rigs import RIGS
+from graspkit.world.backend import MujocoWorld
 
 
-def _setup(obj: str, controller: str) -> EpisodeSetup:
-    rig = RIGS["parallel"]
-    return EpisodeSetup(rig, load_catalog()[obj], rig.controller(controller, 3.0))
+def _episode(name: str) -> Episode:
+    rig = RIGS[name]
+    obj = rig.catalog()[rig.example_object]
+    return rig.build(EpisodeSetup(rig, obj, rig.controller()))
 
 
-def _record_inputs(obj: str, controller: str) -> tuple[str, np.ndarray, np.ndarray]:
-    ctrl, qfrc = [], []
-    real_step = mujoco.mj_step
+def _recorded(name: str) -> tuple[str, dict[str, np.ndarray], np.ndarray, np.ndarray]:
+    """The episode's scene, its start state and every step's inputs."""
+    start: dict[str, np.ndarray] = {}
+    ctrl: list[np.ndarray] = []
+    qfrc: list[np.ndarray] = []
 
-    def recording_step(model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        ctrl.append(data.ctrl.copy())
-        qfrc.append(data.qfrc_applied.copy())
-        real_step(model, data)
+    def hook(world: MujocoWorld) -> None:
+        d = world.data
+        start.update(qpos=d.qpos.copy(), qvel=d.qvel.copy(), ctrl=d.ctrl.copy())
+        step = world.physics_step
 
-    with mock.patch.object(runner_module.mujoco, "mj_step", recording_step):
-        result = run_episode(_setup(obj, controller))
-    return result.scene_xml, np.array(ctrl), np.array(qfrc)
+        def recording(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+            ctrl.append(data.ctrl.copy())
+            qfrc.append(data.qfrc_applied.copy())
+            step(model, data)
+
+        world.physics_step = recording
+
+    episode = _episode(name)
+    simulate(episode, hook)
+    return episode.scene.xml, start, np.array(ctrl), np.array(qfrc)
 
 
-def _bare(xml: str, ctrl: np.ndarray, qfrc: np.ndarray) -> float:
+def _bare(xml: str, start: dict[str, np.ndarray], ctrl: np.ndarray, qfrc: np.ndarray) -> float:
     model = mujoco.MjModel.from_xml_string(xml)
     data = mujoco.MjData(model)
+    data.qpos[:], data.qvel[:], data.ctrl[:] = start["qpos"], start["qvel"], start["ctrl"]
+    mujoco.mj_forward(model, data)
     step = mujoco.mj_step
-    start = time.perf_counter()
+    began = time.perf_counter()
     for c, q in zip(ctrl, qfrc, strict=True):
         data.ctrl[:] = c
         data.qfrc_applied[:] = q
         step(model, data)
-    return len(ctrl) / (time.perf_counter() - start)
+    return time.perf_counter() - began
 
 
-def _runner(obj: str, controller: str) -> tuple[float, int]:
-    setup = _setup(obj, controller)
-    start = time.perf_counter()
-    result = run_episode(setup)
-    return len(result.time_s) / (time.perf_counter() - start), len(result.time_s)
+def _engine(name: str) -> float:
+    episode = _episode(name)  # built outside the timing, as the bare scene is compiled outside
+    began = time.perf_counter()
+    simulate(episode)
+    return time.perf_counter() - began
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument(
-        "--objects", nargs="+", default=["tomato", "wooden_block", "plastic_bottle_filled"]
-    )
-    parser.add_argument("--controller", default="pid")
-    args = parser.parse_args()
-    print(f"mujoco {mujoco.__version__}, controller {args.controller}, best of {args.repeats}")
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--rigs", nargs="+", default=list(RIGS))
+    parser.add_argument("--tiny", action="store_true", help="one repeat: check that it runs")
+    args = parser.parse_args(argv)
+    repeats = 1 if args.tiny else args.repeats
+    print(f"mujoco {mujoco.__version__}; best of {repeats}, engine and bare interleaved")
     print(
-        f"{'object':24s} {'steps':>6s} {'runner [steps/s]':>17s} {'bare mj_step':>13s} "
-        f"{'ratio':>6s}"
+        f"{'rig':12s} {'steps':>6s} {'engine [steps/s]':>17s} {'bare mj_step':>13s} {'ratio':>6s}"
     )
-    for obj in args.objects:
-        xml, ctrl, qfrc = _record_inputs(obj, args.controller)
-        runner_rates, bare_rates, steps = [], [], 0
-        for _ in range(args.repeats):  # interleaved, so load changes hit both
-            rate, steps = _runner(obj, args.controller)
-            runner_rates.append(rate)
-            bare_rates.append(_bare(xml, ctrl, qfrc))
-        ours, bare = max(runner_rates), max(bare_rates)
-        print(f"{obj:24s} {steps:6d} {ours:17.0f} {bare:13.0f} {ours / bare:6.2f}")
+    for name in args.rigs:
+        xml, start, ctrl, qfrc = _recorded(name)
+        ours: list[float] = []
+        bare: list[float] = []
+        for _ in range(repeats):  # interleaved, so a busy machine slows both alike
+            ours.append(_engine(name))
+            bare.append(_bare(xml, start, ctrl, qfrc))
+        steps = len(ctrl)
+        engine, plain = steps / min(ours), steps / min(bare)
+        print(f"{name:12s} {steps:6d} {engine:17.0f} {plain:13.0f} {engine / plain:6.2f}")
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@
 2. Detection lead over the reproduction trials: (time the object's travel passed 0.5 mm)
    minus (first detection), target: detection first in every trial.
 
-Usage: python benchmarks/slip_detector_anfis.py [--seeds 3] [--ticks 200000]
+Usage: python benchmarks/slip_detector_anfis.py [--seeds 3] [--ticks 200000] [--tiny]
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ import numpy as np
 
 from graspkit.control.anfis import seed003_model
 from graspkit.experiments.slip_anfis import reproduce
+from graspkit.experiments.slip_anfis.pull import pull_block
 from graspkit.slip import SlipDetector
 
 
@@ -35,16 +36,21 @@ def tick_cost_us(ticks: int) -> tuple[float, float]:
     return float(np.median(costs)) / 1e3, float(np.percentile(costs, 99)) / 1e3
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--ticks", type=int, default=200_000)
-    args = parser.parse_args()
-    median, p99 = tick_cost_us(args.ticks)
+    parser.add_argument("--tiny", action="store_true", help="a few ticks and one pull")
+    args = parser.parse_args(argv)
+    median, p99 = tick_cost_us(2000 if args.tiny else args.ticks)
     print(
         f"detector + ANFIS per tick: median {median:.1f} us, "
         f"99th percentile {p99:.1f} us (target <= 20 us)"
     )
+    if args.tiny:
+        pull = pull_block(2.0, 0.015, "wood", seed=0, pull_s=1.0)
+        print(f"one pull at 15 mm/s: detection lead {1e3 * pull.lead_s:.0f} ms")
+        return
     report = reproduce(args.seeds)
     leads = np.array(report.leads_ms())
     first = int(np.sum(leads > 0))

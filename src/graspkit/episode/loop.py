@@ -76,6 +76,9 @@ class StepLoop:
         grip_channels: Channels whose mean is the grip-force estimate controllers see.
         rng: Noise of the sensor samples.
         disturbances: External inputs of an experiment.
+        sampled_in: Sensor name -> the phases in which it is read (sensors not named are read
+            throughout). A sensor read again after a pause first takes a sample of the present
+            state, so a condition of the new segment starts from a fresh reading.
     """
 
     def __init__(
@@ -86,6 +89,7 @@ class StepLoop:
         grip_channels: Sequence[str],
         rng: np.random.Generator,
         disturbances: Sequence[Disturbance] = (),
+        sampled_in: Mapping[str, frozenset[Phase]] | None = None,
     ) -> None:
         self.world, self.sensors, self.controller = world, list(sensors), controller
         self.rng, self.disturbances = rng, tuple(disturbances)
@@ -97,13 +101,24 @@ class StepLoop:
         starts = np.cumsum([0] + [len(s.channels) for s in self.sensors])
         self.slices = [slice(int(a), int(b)) for a, b in itertools.pairwise(starts)]
         self.sensor_truth = [
-            np.array([world.column_index(c) for c in s.truth_columns], dtype=np.intp)
-            for s in self.sensors
+            _index_or_slice([world.column_index(c) for c in s.truth_columns]) for s in self.sensors
         ]
         self.grip_index = [self.index(c) for c in grip_channels]
         self._last = [0.0] * len(self.channels)
         self._next_t = [0.0] * len(self.sensors)
         self._next_k = [0] * len(self.sensors)
+        self._period = [1.0 / s.rate_hz for s in self.sensors]
+        # a clock whose ticks fall on every n-th step (100 Hz on 500 Hz physics): step n at a time
+        strides = [round(p / self.dt) for p in self._period]
+        self._stride = [
+            n if n >= 1 and abs(p - n * self.dt) < 1e-12 else 0
+            for n, p in zip(strides, self._period, strict=True)
+        ]
+        self._sampled_in = dict(sampled_in or {})
+        unknown = set(self._sampled_in) - {s.name for s in self.sensors}
+        if unknown:
+            raise UnknownNameError("sensor", sorted(unknown)[0], [s.name for s in self.sensors])
+        self._active: list[int] = []
         self.samples: list[list[tuple[int, Counts, Values]]] = [[] for _ in self.sensors]
         self.truth = np.empty((0, world.model.nsensordata))
         self.phase_starts: list[tuple[int, int]] = []  # (row, phase code)
@@ -181,6 +196,7 @@ class StepLoop:
         self.phase_starts.append((self.k, PHASE_CODES[phase]))
         if segment.commands:
             self.command(segment.commands)
+        self._activate(phase)
         world, dt = self.world, self.dt
         model, data = world.model, world.data
         ctrl, sd = data.ctrl, data.sensordata
@@ -191,6 +207,9 @@ class StepLoop:
             else max((len(t.values) for t in tracks), default=0)
         )
         writes = [(t.index, t.controls(n)) for t in tracks if t.values]
+        open_loop = [d for d in world.drives.values()]  # drives' own precomputed controls
+        for drive in open_loop:
+            writes.extend(drive.tracks(n))
         if self.k + n > len(self.truth):  # room for this segment's steps
             grown = np.empty((max(self.k + n, 2 * len(self.truth)), self.truth.shape[1]))
             grown[: self.k] = self.truth[: self.k]
@@ -208,7 +227,7 @@ class StepLoop:
         disturbances, phase_name = self.disturbances, str(phase)
         truth = self.truth
         controlled, every, start = segment.controlled, self.control_every, self.control_start
-        next_sample = min(self._next_k, default=n + self.k + 1)
+        next_sample = min((self._next_k[j] for j in self._active), default=self.k + n + 1)
         k = k0 = self.k
         fired: dict[str, object] | None = None
         for i in range(n):
@@ -222,23 +241,26 @@ class StepLoop:
                 disturbance.apply(world, k * dt, phase_name)
             step(model, data)
             truth[k] = sd
-            self.k = k
-            changed = False
-            if k >= next_sample:
-                next_sample = self._sample(k)
-                changed = True
-            if controlled and (k - start) % every == 0:
-                if not np.isfinite(sd).all():
-                    raise SimulationError(f"physics diverged at t = {k * dt:.3f} s")
-                self.control_tick(phase, first=False)
-                changed = True
+            sampled = k >= next_sample
+            ticked = controlled and (k - start) % every == 0
+            if sampled or ticked:
+                self.k = k
+                if sampled:
+                    next_sample = self._sample(k)
+                if ticked:
+                    if not np.isfinite(sd).all():
+                        raise SimulationError(f"physics diverged at t = {k * dt:.3f} s")
+                    self.control_tick(phase, first=False)
+                if until is not None:
+                    fired = until.check(self)
+                    if fired is not None:
+                        k += 1
+                        break
             k += 1
-            if changed and until is not None:
-                fired = until.check(self)
-                if fired is not None:
-                    break
         steps = k - k0
         self.k = k
+        for drive in open_loop:
+            drive.advance(steps)
         for track in tracks:  # where each channel rests: the motion's end, or where it stopped
             if not track.values:
                 continue
@@ -276,21 +298,49 @@ class StepLoop:
             )
         return tracks
 
+    def _activate(self, phase: Phase) -> None:
+        """The sensors read in this phase; one read again after a pause samples at once."""
+        was = set(self._active)
+        self._active = [
+            j
+            for j, s in enumerate(self.sensors)
+            if s.name not in self._sampled_in or phase in self._sampled_in[s.name]
+        ]
+        for j in self._active:
+            if j not in was and self.sensors[j].name in self._sampled_in and self.k > 0:
+                self._take(j, self.k - 1)  # the state after the last step
+
     def _sample(self, k: int) -> int:
         """Sample the sensors due at step ``k``; the next step at which one is due."""
-        sd, rng, dt, last = self.world.data.sensordata, self.rng, self.dt, self._last
-        t = k * dt
-        for j, sensor in enumerate(self.sensors):
-            if self._next_k[j] > k:
-                continue
-            counts, values = sensor.sample(sd[self.sensor_truth[j]], rng)
-            self.samples[j].append((k, counts, values))
-            last[self.slices[j]] = values
-            period = 1.0 / sensor.rate_hz
-            while self._next_t[j] <= t + _CLOCK_TOLERANCE_S:
-                self._next_t[j] += period
-            self._next_k[j] = _first_step_at(self._next_t[j], dt)
-        return min(self._next_k)
+        next_k = self._next_k
+        for j in self._active:
+            if next_k[j] <= k:
+                self._take(j, k)
+        return min(next_k[j] for j in self._active)
+
+    def _take(self, j: int, k: int) -> None:
+        """One sample of sensor ``j`` at row ``k``; its clock moves to its next tick."""
+        counts, values = self.sensors[j].sample(
+            self.world.data.sensordata[self.sensor_truth[j]], self.rng
+        )
+        self.samples[j].append((k, counts, values))
+        self._last[self.slices[j]] = values.tolist() if isinstance(values, np.ndarray) else values
+        stride = self._stride[j]
+        if stride and self._next_k[j] == k:  # on the clock's grid: the next tick is n steps on
+            self._next_t[j] += self._period[j]
+            self._next_k[j] = k + stride
+            return
+        dt = self.dt
+        t, period, next_t = k * dt + _CLOCK_TOLERANCE_S, self._period[j], self._next_t[j]
+        while next_t <= t:
+            next_t += period
+        self._next_t[j] = next_t
+        step = int((next_t - _CLOCK_TOLERANCE_S) / dt)  # the first step at or past the tick
+        while step * dt + _CLOCK_TOLERANCE_S < next_t:
+            step += 1
+        while step > 0 and (step - 1) * dt + _CLOCK_TOLERANCE_S >= next_t:
+            step -= 1
+        self._next_k[j] = step
 
     # -- the record --------------------------------------------------------------------------
 
@@ -379,12 +429,11 @@ class StepLoop:
         return {key: held[:, j] for j, key in enumerate(keys)}
 
 
-def _first_step_at(t_s: float, dt_s: float) -> int:
-    """The first step ``k`` with ``k dt + tolerance >= t``."""
-    k = max(0, math.ceil((t_s - _CLOCK_TOLERANCE_S) / dt_s) - 1)
-    while k * dt_s + _CLOCK_TOLERANCE_S < t_s:
-        k += 1
-    return k
+def _index_or_slice(columns: list[int]) -> slice | np.ndarray:
+    """Truth columns as a slice (a view, no copy) when they are consecutive."""
+    if columns and columns == list(range(columns[0], columns[0] + len(columns))):
+        return slice(columns[0], columns[0] + len(columns))
+    return np.array(columns, dtype=np.intp)
 
 
 @dataclass(frozen=True)

@@ -127,6 +127,7 @@ class Episode:
         facts: Physical facts of the scene sensor models need (never given to controllers).
         noise_rng: Noise of the sensor samples.
         record_hz: Rows of the trace per second (None: one per physics step).
+        sampled_in: Sensor name -> the phases in which the routine reads it (others: always).
         meta: Rig-specific metadata (its config, its plan).
     """
 
@@ -139,6 +140,7 @@ class Episode:
     facts: Mapping[str, object]
     noise_rng: np.random.Generator
     record_hz: float | None = None
+    sampled_in: Mapping[str, frozenset[Phase]] = field(default_factory=dict)
     meta: Mapping[str, object] = field(default_factory=dict)
 
 
@@ -244,6 +246,7 @@ def simulate(
         episode.grip_channels,
         episode.noise_rng,
         setup.disturbances,
+        episode.sampled_in,
     )
     probes: dict[str, dict[str, object]] = {}
     routine = episode.routine

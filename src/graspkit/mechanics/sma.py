@@ -48,13 +48,13 @@ class SmaCoil:
         self.spec = spec
         self.heated = False
         self.fraction = 0.0
-        self._rise = 1.0 - math.exp(-timestep_s / spec.heating_s)
-        self._fall = 1.0 - math.exp(-timestep_s / spec.cooling_s)
+        self.rise = 1.0 - math.exp(-timestep_s / spec.heating_s)  # per step, heated
+        self.fall = 1.0 - math.exp(-timestep_s / spec.cooling_s)  # per step, cooling
 
     def step(self) -> float:
         """Advance one step; the opening torque per joint in [N m]."""
         if self.heated:
-            self.fraction += (1.0 - self.fraction) * self._rise
+            self.fraction += (1.0 - self.fraction) * self.rise
         else:
-            self.fraction -= self.fraction * self._fall
+            self.fraction -= self.fraction * self.fall
         return self.fraction * self.spec.max_torque_n_m

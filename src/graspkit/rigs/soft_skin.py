@@ -186,6 +186,8 @@ class SoftSkinRig:
             facts={},
             noise_rng=plan_rng(plan.seed, plan.index, 2),
             record_hz=config.record_hz,
+            # seed 004, sec. IV: the scale is read while the arm descends; labels use truth
+            sampled_in={SCALE: frozenset({Phase.DESCEND})},
             meta={"config": dataclasses.asdict(config), "plan": plan.describe()},
         )
 

@@ -35,14 +35,13 @@ class ForceSensorUnit:
     chain: ForceSensorChain
     calibration: Calibration
     rate_hz: float = 100.0  # assumed: Arduino-class ADC polling
-    _force_of_counts: list[float | None] = dataclasses.field(init=False, repr=False, compare=False)
+    _force_of_counts: dict[int, float] = dataclasses.field(
+        init=False, repr=False, compare=False, default_factory=dict
+    )
 
     def __post_init__(self) -> None:
         if not self.rate_hz > 0:
             raise InvalidValueError(f"{self.name}.rate_hz", self.rate_hz, "a positive rate in Hz")
-        # Counts are integers, so the calibration is exactly a lookup table (as firmware has),
-        # filled on first use of each code.
-        object.__setattr__(self, "_force_of_counts", [None] * self.chain.adc.levels)
 
     @property
     def channels(self) -> tuple[str, ...]:
@@ -67,7 +66,9 @@ class ForceSensorUnit:
     ) -> tuple[tuple[int], tuple[float]]:
         """Counts and calibrated force in [N] for a true force ``truth[0]`` in [N]."""
         counts = self.chain.counts(float(truth[0]), rng)
-        force = self._force_of_counts[counts]
+        # Counts are integers, so the calibration is exactly a lookup table (as firmware has),
+        # filled on first use of each code.
+        force = self._force_of_counts.get(counts)
         if force is None:
             force = self._force_of_counts[counts] = self.calibration.force_n(counts)
         return (counts,), (force,)

@@ -161,7 +161,7 @@ class Imu:
             raise InvalidValueError(f"{self.name}.rate_hz", self.rate_hz, "a positive rate in Hz")
         axes = self.spec.axes()
         object.__setattr__(self, "_lsb", np.array([a.lsb_si for a in axes]))
-        object.__setattr__(self, "_limit", np.array([a.max_counts for a in axes]))
+        object.__setattr__(self, "_limit", np.array([a.max_counts for a in axes], dtype=np.float64))
         object.__setattr__(self, "_noise", np.array([a.noise_std_si for a in axes]))
 
     @classmethod
@@ -198,14 +198,21 @@ class Imu:
 
     def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
         """Register counts (int64) and values in [m/s^2], [rad/s], [T], each shape (9,)."""
-        lsb = self._lsb
+        lsb, limit = self._lsb, self._limit
         noise = self._noise * rng.standard_normal(9)
         broken = np.isnan(truth)
-        reading = np.where(broken, 0.0, truth) + self.bias_si + noise
-        counts = np.clip(np.rint(reading / lsb), -self._limit, self._limit).astype(np.int64)
-        counts[broken] = 0
-        values = np.where(broken, np.nan, counts * lsb)
-        return counts, values
+        if broken.any():
+            reading = np.where(broken, 0.0, truth) + self.bias_si + noise
+        else:
+            reading = truth + self.bias_si + noise
+        code = np.rint(reading / lsb)
+        np.minimum(code, limit, out=code)
+        np.maximum(code, -limit, out=code)
+        counts = code.astype(np.int64)
+        if broken.any():
+            counts[broken] = 0
+            return counts, np.where(broken, np.nan, counts * lsb)
+        return counts, counts * lsb
 
     def describe(self) -> dict[str, object]:
         """Parameters for the trace metadata."""

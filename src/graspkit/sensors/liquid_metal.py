@@ -117,7 +117,9 @@ class LiquidMetalGauges:
     coefficient_per_kpa: np.ndarray
     grasps_done: int = 0
     rate_hz: float = 30.0
-    _worn_r0: np.ndarray = field(init=False, repr=False)
+    _worn: list[float] = field(init=False, repr=False)
+    _k: list[float] = field(init=False, repr=False)
+    _r0: list[float] = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         n = len(self.truth)
@@ -141,7 +143,9 @@ class LiquidMetalGauges:
         if not (math.isfinite(self.rate_hz) and self.rate_hz > 0):
             raise InvalidValueError(f"{self.name}.rate_hz", self.rate_hz, "a positive rate in Hz")
         worn = self.r0_ohm * (1.0 - self.spec.wear_per_grasp) ** int(done)
-        object.__setattr__(self, "_worn_r0", worn)
+        object.__setattr__(self, "_worn", worn.tolist())
+        object.__setattr__(self, "_k", self.coefficient_per_kpa.tolist())
+        object.__setattr__(self, "_r0", self.r0_ohm.tolist())
 
     @classmethod
     def build(
@@ -193,23 +197,39 @@ class LiquidMetalGauges:
         """Stateless: nothing to reset."""
 
     def sample(self, truth: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-        """ADC counts (int64) and pressures in [kPa] for the gauges' normal forces in [N]."""
+        """ADC counts (int64) and pressures in [kPa] for the gauges' normal forces in [N].
+
+        Five gauges are cheaper one by one in plain floats than as arrays; the arithmetic is
+        the same IEEE operations either way."""
         spec, adc = self.spec, self.spec.adc
-        forces = np.asarray(truth, dtype=np.float64)
-        live = ~np.isnan(forces)
-        counts = np.zeros(forces.shape, dtype=np.int64)
-        values = np.full(forces.shape, np.nan)
-        pressure_kpa = np.maximum(forces[live], 0.0) / spec.area_m2 / 1e3
-        r_ohm = self._worn_r0[live] * (1.0 + self.coefficient_per_kpa[live] * pressure_kpa)
-        # an infinite force saturates; clip before the ADC so the conversion stays finite
-        volts = np.minimum(spec.gain * spec.current_a * r_ohm, 2.0 * adc.vref_v)
-        if adc.noise_v > 0:
-            volts = volts + adc.noise_v * rng.standard_normal(volts.size)
-        code = np.clip(np.trunc(volts / adc.lsb_v), 0, adc.levels - 1).astype(np.int64)
-        counts[live] = code
-        # mid-code voltage undoes the ADC's truncation; the calibration is the unit's new one
-        r_read = (code + 0.5) * adc.lsb_v / (spec.gain * spec.current_a)
-        values[live] = (r_read / self.r0_ohm[live] - 1.0) / spec.coefficient_per_kpa
+        forces = truth.tolist()
+        live = [f == f for f in forces]  # NaN: a broken line
+        noise = (
+            (adc.noise_v * rng.standard_normal(sum(live))).tolist()
+            if adc.noise_v > 0
+            else [0.0] * sum(live)
+        )
+        lsb, top, ceiling = adc.lsb_v, adc.levels - 1, 2.0 * adc.vref_v
+        gain = spec.gain * spec.current_a  # volts per ohm of the readout
+        counts = np.zeros(len(forces), dtype=np.int64)
+        values = np.full(len(forces), np.nan)
+        n = 0
+        for i, force in enumerate(forces):
+            if not live[i]:
+                continue
+            pressure_kpa = (force if force > 0.0 else 0.0) / spec.area_m2 / 1e3
+            r_ohm = self._worn[i] * (1.0 + self._k[i] * pressure_kpa)
+            # an infinite force saturates; clip before the ADC so the conversion stays finite
+            volts = min(gain * r_ohm, ceiling)
+            if adc.noise_v > 0:
+                volts = volts + noise[n]
+            n += 1
+            code = int(volts / lsb)
+            code = 0 if code < 0 else top if code > top else code
+            # mid-code voltage undoes the ADC's truncation; the calibration is the unit's new one
+            r_read = float(code + 0.5) * lsb / gain
+            counts[i] = code
+            values[i] = (r_read / self._r0[i] - 1.0) / spec.coefficient_per_kpa
         return counts, values
 
     def describe(self) -> dict[str, object]:

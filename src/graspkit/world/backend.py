@@ -91,11 +91,16 @@ class MujocoWorld:
         return float(self.model.opt.timestep)
 
     def step(self) -> None:
-        """Advance the physics by one step: drive laws, explicit damping, ``physics_step``."""
+        """Advance the physics by one step: drive laws and open-loop controls, explicit damping,
+        ``physics_step``."""
+        ctrl = self.data.ctrl
         for drive in self.drives.values():
             law = drive.law
             if law is not None:
                 law()
+            for index, values in drive.tracks(1):
+                ctrl[index] = values[0]
+            drive.advance(1)
         if self.damped:
             np.multiply(self.data.qvel, self.damping, out=self.data.qfrc_applied)
         self.physics_step(self.model, self.data)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -113,8 +113,8 @@ class JawMotor:
         append_force, append_target = force.append, target.append
 
         def law() -> None:
-            ctrl[motor] = motor_force(qpos[ql] + qpos[qr], qvel[vl] + qvel[vr])
-            append_force(drive.force_n)
+            ctrl[motor] = applied = motor_force(qpos[ql] + qpos[qr], qvel[vl] + qvel[vr])
+            append_force(applied)
             append_target(drive.target_m)
 
         self._law = law
@@ -146,6 +146,13 @@ class JawMotor:
     def law(self) -> Callable[[], None] | None:
         """Motor force from the servo firmware, every step."""
         return self._law
+
+    def tracks(self, steps: int) -> Sequence[tuple[int, list[float]]]:
+        """None: nothing open-loop."""
+        return ()
+
+    def advance(self, steps: int) -> None:
+        """Nothing to advance."""
 
     def columns(self) -> Mapping[str, np.ndarray]:
         """Motor force per pad [N] and the servo's per-jaw set-point [m], per step."""

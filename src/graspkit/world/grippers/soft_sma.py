@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -121,8 +121,9 @@ class SmaCoils:
     """The ``sma`` group's drive: one coil along each finger, heated or cooling (first order,
     :class:`graspkit.mechanics.SmaCoil`), its opening torque on every joint of the finger.
 
-    Takes :class:`HeatCommand`; records the transformed fraction per step
-    (``drive.sma.fraction``). It starts hot and fully open.
+    The coils do not feel the world, so their torques over a segment are computed ahead
+    (:meth:`tracks`) rather than step by step. Takes :class:`HeatCommand`; records the
+    transformed fraction per step (``drive.sma.fraction``). It starts hot and fully open.
 
     Args:
         spec: Time constants and torque.
@@ -138,25 +139,24 @@ class SmaCoils:
         for coil in self.coils.values():
             coil.heated, coil.fraction = True, 1.0
         self._fraction: list[float] = []
-        self._law: Callable[[], None] | None = None
+        self._actuators: dict[str, int] = {}
+        self._planned: dict[str, list[float]] = {}
 
     def bind(self, world: MujocoWorld) -> None:
-        """Find the coils' motors; build the per-step law."""
-        ctrl = world.data.ctrl
-        pairs = [(world.actuator_id(f"{side}_sma"), self.coils[side]) for side in FINGERS]
-        record, first = self._fraction.append, self.coils[FINGERS[0]]
-
-        def law() -> None:
-            for actuator, coil in pairs:
-                ctrl[actuator] = -coil.step()
-            record(first.fraction)
-
-        self._law = law
+        """Find the coils' motors."""
+        self._actuators = {side: world.actuator_id(f"{side}_sma") for side in FINGERS}
 
     def command(self, command: Command) -> None:
-        """Heat (open) or let cool (close)."""
+        """Heat (open) or let cool (close), from the start of a segment.
+
+        Raises:
+            InvalidValueError: Not a HeatCommand, or a change within a segment (the coils'
+                torques over a segment are planned when it starts).
+        """
         if not isinstance(command, HeatCommand):
             raise InvalidValueError("sma command", command, "a HeatCommand")
+        if self._planned and any(c.heated != command.heated for c in self.coils.values()):
+            raise InvalidValueError("sma command", command, "a change at a segment's start")
         for coil in self.coils.values():
             coil.heated = command.heated
 
@@ -178,8 +178,34 @@ class SmaCoils:
 
     @property
     def law(self) -> Callable[[], None] | None:
-        """The coils' heating or cooling, every step."""
-        return self._law
+        """None: the coils run open loop (:meth:`tracks`)."""
+        return None
+
+    def tracks(self, steps: int) -> Sequence[tuple[int, list[float]]]:
+        """Each coil's fraction over the next steps (its first-order law, step by step) and
+        the motor torques that follow, ``-fraction * max_torque``."""
+        out = []
+        self._planned = {}
+        for side, coil in self.coils.items():
+            f, torque = coil.fraction, coil.spec.max_torque_n_m
+            rate = coil.rise if coil.heated else coil.fall
+            fractions = []
+            for _ in range(steps):
+                f = f + (1.0 - f) * rate if coil.heated else f - f * rate
+                fractions.append(f)
+            self._planned[side] = fractions
+            out.append((self._actuators[side], [-(x * torque) for x in fractions]))
+        return out
+
+    def advance(self, steps: int) -> None:
+        """The coils' fractions after ``steps`` of the planned steps."""
+        if steps <= 0:
+            self._planned = {}
+            return
+        for side, coil in self.coils.items():
+            coil.fraction = self._planned[side][steps - 1]
+        self._fraction.extend(self._planned[FINGERS[0]][:steps])
+        self._planned = {}
 
     def columns(self) -> Mapping[str, np.ndarray]:
         """Transformed fraction of the coils, per step (1 open, 0 relaxed)."""

@@ -7,7 +7,7 @@ actuator groups and the explicit damping of its joints. The backend names no par
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
@@ -68,6 +68,15 @@ class Drive(Protocol):
     @property
     def law(self) -> Callable[[], None] | None:
         """What runs before every physics step (None: nothing; the controls just hold)."""
+        ...
+
+    def tracks(self, steps: int) -> Sequence[tuple[int, list[float]]]:
+        """Controls of its open-loop actuators for the next ``steps`` steps, as (control
+        index, one value per step); empty for a closed-loop or a set-point drive."""
+        ...
+
+    def advance(self, steps: int) -> None:
+        """``steps`` steps of its last tracks were run: its state moves on by as many."""
         ...
 
     def columns(self) -> Mapping[str, np.ndarray]:

@@ -9,7 +9,7 @@ position; ``wrist`` group: channel ``angle`` in [rad]). Their damping is applied
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -79,9 +79,11 @@ class PositionServos:
 
     def command(self, command: Command) -> None:
         """Take ``JointTargets``, one set-point per channel."""
-        if not isinstance(command, JointTargets) or len(command.positions) != len(self._index):
+        if not isinstance(command, JointTargets) or len(command.positions) != len(self._actuators):
             raise InvalidValueError(
-                f"{self._group} command", command, f"JointTargets of {len(self._index)} positions"
+                f"{self._group} command",
+                command,
+                f"JointTargets of {len(self._actuators)} positions",
             )
         for channel, position in zip(self._index, command.positions, strict=True):
             self.hold(channel, position)
@@ -117,6 +119,13 @@ class PositionServos:
     def law(self) -> Callable[[], None] | None:
         """None: a position servo is MuJoCo's own."""
         return None
+
+    def tracks(self, steps: int) -> Sequence[tuple[int, list[float]]]:
+        """None: nothing open-loop."""
+        return ()
+
+    def advance(self, steps: int) -> None:
+        """Nothing to advance."""
 
     def columns(self) -> Mapping[str, np.ndarray]:
         """None."""

@@ -1,0 +1,5 @@
+"""``python -m graspkit``: the command line."""
+
+from graspkit.cli import main
+
+main()

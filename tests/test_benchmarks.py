@@ -1,0 +1,52 @@
+"""Every benchmark runs once in its tiny mode (no timing claims), so a change that breaks one
+fails the suite rather than rotting until someone runs ``make bench``."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
+
+
+def _has(*fragments: str) -> Callable[[str], None]:
+    def check(stdout: str) -> None:
+        for fragment in fragments:
+            assert fragment in stdout, stdout
+
+    return check
+
+
+def _starts_light(stdout: str) -> None:
+    """``graspkit --help``, ``objects`` and ``rigs`` load no PyTorch, scikit-learn, matplotlib,
+    MuJoCo, SciPy or PyArrow (the benchmark prints what each command loaded, ``-`` for none)."""
+    rows = [line for line in stdout.splitlines() if line.startswith("graspkit")]
+    assert len(rows) == 3 and all(row.rstrip().endswith(" -") for row in rows), stdout
+
+
+CHECKS = {
+    "runner_vs_mj_step.py": _has("parallel", "slip-anfis", "soft-skin", "ratio"),
+    "slip_detector_anfis.py": _has("detector + ANFIS per tick", "detection lead"),
+    "soft_skin.py": _has("campaign: 2 grasps on 1 workers"),
+    "startup.py": _starts_light,
+}
+
+
+def test_every_benchmark_is_checked():
+    assert {p.name for p in BENCHMARKS.glob("*.py")} == set(CHECKS)
+
+
+@pytest.mark.parametrize("script", sorted(CHECKS))
+def test_benchmark_runs_in_its_tiny_mode(script: str) -> None:
+    done = subprocess.run(
+        [sys.executable, str(BENCHMARKS / script), "--tiny"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    CHECKS[script](done.stdout)
