@@ -168,12 +168,19 @@ def grasp(
     from graspkit.episode.runner import EpisodeSetup, run_episode
 
     the_rig = require(rig, "grasp")
-    _check_seed(seed)
-    overrides = parse_overrides(assignments, the_rig)
-    obj = resolve_object(the_rig, object_name, catalog, overrides.object)
-    config = episode_config(overrides.episode, the_rig.config)
+    overrides, obj, config = _resolve(the_rig, object_name, seed, catalog, assignments)
     ctrl = the_rig.controller(controller, force_n, overrides.controller, obj.damage_force_n)
     return run_episode(EpisodeSetup(the_rig, obj, ctrl, config, seed))
+
+
+def _resolve(
+    rig: Rig, object_name: str, seed: int, catalog: str | Path | None, assignments: Iterable[str]
+) -> tuple[Overrides, ObjectSpec, Any]:
+    """The overrides, the object and the routine config of a run, all checked."""
+    _check_seed(seed)
+    overrides = parse_overrides(assignments, rig)
+    obj = resolve_object(rig, object_name, catalog, overrides.object)
+    return overrides, obj, episode_config(overrides.episode, rig.config)
 
 
 @dataclass(frozen=True)
@@ -229,14 +236,11 @@ def min_force(
     the_rig = require(rig, "min-force")
     if not isinstance(the_rig, JawRig):
         raise GraspkitError(f"rig {rig!r} has no force set-point for a minimum-force search")
-    _check_seed(seed)
-    overrides = parse_overrides(assignments, the_rig)
+    overrides, obj, config = _resolve(the_rig, object_name, seed, catalog, assignments)
     if overrides.controller:
         raise UnknownNameError(
             "option", next(iter(overrides.controller)), (), "of the minimum-force search"
         )
-    obj = resolve_object(the_rig, object_name, catalog, overrides.object)
-    config = episode_config(overrides.episode, the_rig.config)
     return find_min_force(the_rig, obj, config, seed, start_n)
 
 

@@ -7,7 +7,27 @@ from dataclasses import dataclass, fields
 
 from graspkit.errors import InvalidValueError
 
-__all__ = ["EpisodeConfig"]
+__all__ = ["EpisodeConfig", "check_config"]
+
+
+def check_config(config: object, whole: tuple[str, ...] = ()) -> None:
+    """Every field of a routine config a finite number >= 0 (``whole`` ones whole numbers), and
+    its physics step in [0.1, 5] ms.
+
+    Raises:
+        InvalidValueError: The first field that is not, named ``episode.<field>``.
+    """
+    for f in fields(config):  # type: ignore[arg-type]
+        value = getattr(config, f.name)
+        if f.name in whole:
+            if not (isinstance(value, int) and not isinstance(value, bool) and value >= 0):
+                raise InvalidValueError(f"episode.{f.name}", value, "a whole number >= 0")
+            continue
+        if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
+            raise InvalidValueError(f"episode.{f.name}", value, "a finite number >= 0")
+    step = getattr(config, "timestep_s", None)
+    if step is not None and not 1e-4 <= step <= 0.005:
+        raise InvalidValueError("episode.timestep_s", step, "a step in [0.0001, 0.005] s")
 
 
 @dataclass(frozen=True)
@@ -60,18 +80,7 @@ class EpisodeConfig:
     search_timeout_s: float = 60.0  # assumed
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if f.name == "shake_swings":
-                if not (isinstance(value, int) and value >= 0):
-                    raise InvalidValueError(f"episode.{f.name}", value, "a whole number >= 0")
-                continue
-            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
-                raise InvalidValueError(f"episode.{f.name}", value, "a finite number >= 0")
-        if not 1e-4 <= self.timestep_s <= 0.005:
-            raise InvalidValueError(
-                "episode.timestep_s", self.timestep_s, "a step in [0.0001, 0.005] s"
-            )
+        check_config(self, whole=("shake_swings",))
         if not 0 < self.search_step_fraction < 0.5:
             raise InvalidValueError(
                 "episode.search_step_fraction", self.search_step_fraction, "in (0, 0.5)"

@@ -11,8 +11,9 @@ the models) on first use.
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
+
+from graspkit._lazy import lazy_attributes
 
 if TYPE_CHECKING:
     from graspkit.learn.channels import CHANNELS, FINGERS, SENSOR_GROUPS, group_channels
@@ -176,12 +177,4 @@ _MODULES = {
 }
 
 
-def __getattr__(name: str) -> object:
-    """Load a public name's module on first use."""
-    try:
-        module = _MODULES[name]
-    except KeyError:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_attributes(__name__, _MODULES)

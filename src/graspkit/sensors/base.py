@@ -7,7 +7,7 @@ from typing import Protocol
 
 import numpy as np
 
-__all__ = ["Counts", "Sample", "Sensor", "Values"]
+__all__ = ["Counts", "Sample", "ScalarSensor", "Sensor", "Values"]
 
 Counts = Sequence[int] | np.ndarray
 Values = Sequence[float] | np.ndarray
@@ -61,3 +61,33 @@ class Sensor(Protocol):
     def describe(self) -> dict[str, object]:
         """Parameters for the trace metadata."""
         ...
+
+
+class ScalarSensor:
+    """The parts of a one-channel sensor that reads one truth column: its channel is its name.
+
+    A subclass (a frozen dataclass) has ``name``, ``truth`` (the column) and ``rate_hz``
+    fields and a class attribute ``unit``.
+    """
+
+    name: str
+    truth: str
+    unit: str
+
+    @property
+    def channels(self) -> tuple[str, ...]:
+        """One channel, the sensor's name."""
+        return (self.name,)
+
+    @property
+    def units(self) -> tuple[str, ...]:
+        """The unit of its value."""
+        return (self.unit,)
+
+    @property
+    def truth_columns(self) -> tuple[str, ...]:
+        """The one truth column it reads."""
+        return (self.truth,)
+
+    def reset(self, facts: Mapping[str, object]) -> None:
+        """Stateless: nothing to reset."""

@@ -2,16 +2,17 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
+
+from graspkit.sensors.base import ScalarSensor
 
 __all__ = ["JawEncoder"]
 
 
 @dataclass(frozen=True)
-class JawEncoder:
+class JawEncoder(ScalarSensor):
     """Jaw separation from the drive's encoder, quantized to its resolution.
 
     Attributes:
@@ -19,30 +20,15 @@ class JawEncoder:
         max_opening_m: Separation when fully open in [m].
         resolution_m: One count in [m].
         rate_hz: Sample rate in [Hz].
+        truth: Truth column of both jaws' travel from fully open.
     """
 
     name: str = "jaw_width"
     max_opening_m: float = 0.1
     resolution_m: float = 1e-5  # assumed: 0.01 mm
     rate_hz: float = 1000.0
-
-    @property
-    def channels(self) -> tuple[str, ...]:
-        """One channel, the encoder's name."""
-        return (self.name,)
-
-    @property
-    def units(self) -> tuple[str, ...]:
-        """Metres."""
-        return ("m",)
-
-    @property
-    def truth_columns(self) -> tuple[str, ...]:
-        """Both jaws' travel from fully open."""
-        return ("jaw_closure_m",)
-
-    def reset(self, facts: Mapping[str, object]) -> None:
-        """Stateless."""
+    truth: str = "jaw_closure_m"
+    unit = "m"
 
     def sample(
         self, truth: np.ndarray, rng: np.random.Generator

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
 
 from graspkit.errors import InvalidValueError
+from graspkit.sensors.base import ScalarSensor
 from graspkit.sensors.calibration import Calibration, calibrate
 from graspkit.sensors.chain import ForceSensorChain
 from graspkit.sensors.presets import SEED001_TABLE2_GRAMS, fsr_seed001
@@ -19,7 +19,7 @@ __all__ = ["ForceSensorUnit", "calibrated_force_sensor", "calibrated_fsr", "desc
 
 
 @dataclass(frozen=True)
-class ForceSensorUnit:
+class ForceSensorUnit(ScalarSensor):
     """A force sensor: transduction chain plus the calibration fitted for this unit.
 
     Attributes:
@@ -35,6 +35,7 @@ class ForceSensorUnit:
     chain: ForceSensorChain
     calibration: Calibration
     rate_hz: float = 100.0  # assumed: Arduino-class ADC polling
+    unit = "N"
     _force_of_counts: dict[int, float] = dataclasses.field(
         init=False, repr=False, compare=False, default_factory=dict
     )
@@ -42,24 +43,6 @@ class ForceSensorUnit:
     def __post_init__(self) -> None:
         if not self.rate_hz > 0:
             raise InvalidValueError(f"{self.name}.rate_hz", self.rate_hz, "a positive rate in Hz")
-
-    @property
-    def channels(self) -> tuple[str, ...]:
-        """One channel, the sensor's name."""
-        return (self.name,)
-
-    @property
-    def units(self) -> tuple[str, ...]:
-        """Newtons."""
-        return ("N",)
-
-    @property
-    def truth_columns(self) -> tuple[str, ...]:
-        """The one truth column it reads."""
-        return (self.truth,)
-
-    def reset(self, facts: Mapping[str, object]) -> None:
-        """Stateless: nothing to reset."""
 
     def sample(
         self, truth: np.ndarray, rng: np.random.Generator

@@ -2,16 +2,17 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
+
+from graspkit.sensors.base import ScalarSensor
 
 __all__ = ["DisplacementGauge"]
 
 
 @dataclass(frozen=True)
-class DisplacementGauge:
+class DisplacementGauge(ScalarSensor):
     """A lab reference gauge (camera on a mark, as seed 003 read slip off a line on the cup):
     object height in the gripper frame, quantized to its resolution. Not a gripper sensor;
     only measurement procedures such as the minimum-force search read it.
@@ -27,24 +28,7 @@ class DisplacementGauge:
     truth: str = "object_in_palm_z"
     resolution_m: float = 1e-4  # assumed: 0.1 mm
     rate_hz: float = 100.0
-
-    @property
-    def channels(self) -> tuple[str, ...]:
-        """One channel, the gauge's name."""
-        return (self.name,)
-
-    @property
-    def units(self) -> tuple[str, ...]:
-        """Metres."""
-        return ("m",)
-
-    @property
-    def truth_columns(self) -> tuple[str, ...]:
-        """The one truth column it reads."""
-        return (self.truth,)
-
-    def reset(self, facts: Mapping[str, object]) -> None:
-        """Stateless: nothing to reset."""
+    unit = "m"
 
     def sample(
         self, truth: np.ndarray, rng: np.random.Generator

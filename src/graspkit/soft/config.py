@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
+from graspkit.episode.config import check_config
 from graspkit.errors import InvalidValueError
 
 __all__ = ["SoftConfig", "Target"]
@@ -64,18 +64,7 @@ class SoftConfig:
     scale_bits: int = 24
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if f.name in ("swings", "scale_bits"):
-                if not (isinstance(value, int) and not isinstance(value, bool) and value >= 0):
-                    raise InvalidValueError(f"episode.{f.name}", value, "a whole number >= 0")
-                continue
-            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0):
-                raise InvalidValueError(f"episode.{f.name}", value, "a finite number >= 0")
-        if not 1e-4 <= self.timestep_s <= 0.005:
-            raise InvalidValueError(
-                "episode.timestep_s", self.timestep_s, "a step in [0.0001, 0.005] s"
-            )
+        check_config(self, whole=("swings", "scale_bits"))
         for name in ("record_hz", "scale_hz", "close_s", "small_lift_s"):
             if not getattr(self, name) > 0:
                 raise InvalidValueError(f"episode.{name}", getattr(self, name), "> 0")

@@ -5,8 +5,9 @@ Importing the package is cheap: the table builder and reader load PyArrow on fir
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
+
+from graspkit._lazy import lazy_attributes
 
 if TYPE_CHECKING:
     from graspkit.trace.atomic import atomic_file, atomic_folder, atomic_text
@@ -45,12 +46,4 @@ _MODULES = {
 }
 
 
-def __getattr__(name: str) -> object:
-    """Load a public name's module on first use."""
-    try:
-        module = _MODULES[name]
-    except KeyError:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_attributes(__name__, _MODULES)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -16,13 +16,13 @@ import numpy as np
 
 from graspkit.catalog.spec import ObjectSpec
 from graspkit.control.command import Command, GripCommand
-from graspkit.errors import InvalidValueError, UnknownNameError
+from graspkit.errors import InvalidValueError
 from graspkit.mechanics.flesh import FleshChain, flesh_chain
 from graspkit.mechanics.jaw_drive import JawDrive, JawDriveSpec
 from graspkit.world.mjcf import Mjcf
 from graspkit.world.mjcf import mjcf_number as _f
 from graspkit.world.mjcf import mjcf_vector as _v
-from graspkit.world.parts.base import Drive
+from graspkit.world.parts.base import CommandDrive, Drive
 
 if TYPE_CHECKING:
     from graspkit.world.backend import MujocoWorld
@@ -77,7 +77,7 @@ class ParallelGripperSpec:
         return self.max_opening_m / 2
 
 
-class JawMotor:
+class JawMotor(CommandDrive):
     """The ``jaw`` group's drive: the jaw motor and servo firmware of
     :class:`graspkit.mechanics.JawDrive`, run every physics step on the jaws' measured travel.
 
@@ -90,7 +90,6 @@ class JawMotor:
     """
 
     group = "jaw"
-    channels: tuple[str, ...] = ()
 
     def __init__(self, gripper: ParallelGripperSpec, timestep_s: float) -> None:
         self.model = JawDrive(
@@ -126,33 +125,10 @@ class JawMotor:
             raise InvalidValueError("jaw command", command, "a GripCommand")
         self.model.set_command(command, self._closure())
 
-    def control_index(self, channel: str) -> int:
-        """No set-point channels: the jaw takes commands only."""
-        raise UnknownNameError("jaw channel", channel, ())
-
-    def offset(self, channel: str) -> float:
-        """No set-point channels."""
-        raise UnknownNameError("jaw channel", channel, ())
-
-    def setpoint(self, channel: str) -> float:
-        """No set-point channels."""
-        raise UnknownNameError("jaw channel", channel, ())
-
-    def hold(self, channel: str, value: float) -> None:
-        """No set-point channels."""
-        raise UnknownNameError("jaw channel", channel, ())
-
     @property
     def law(self) -> Callable[[], None] | None:
         """Motor force from the servo firmware, every step."""
         return self._law
-
-    def tracks(self, steps: int) -> Sequence[tuple[int, list[float]]]:
-        """None: nothing open-loop."""
-        return ()
-
-    def advance(self, steps: int) -> None:
-        """Nothing to advance."""
 
     def columns(self) -> Mapping[str, np.ndarray]:
         """Motor force per pad [N] and the servo's per-jaw set-point [m], per step."""

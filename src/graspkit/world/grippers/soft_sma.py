@@ -18,12 +18,12 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from graspkit.control.command import Command, HeatCommand
-from graspkit.errors import InvalidValueError, UnknownNameError
+from graspkit.errors import InvalidValueError
 from graspkit.mechanics.sma import SmaCoil, SmaSpec
 from graspkit.world.mjcf import Mjcf
 from graspkit.world.mjcf import mjcf_number as _f
 from graspkit.world.mjcf import mjcf_vector as _v
-from graspkit.world.parts.base import Drive
+from graspkit.world.parts.base import CommandDrive, Drive
 
 if TYPE_CHECKING:
     from graspkit.world.backend import MujocoWorld
@@ -117,7 +117,7 @@ class SoftGripperSpec:
         return self.base_gap_m - 2 * self.tip_from_root_m(self.open_angle_rad)[0]
 
 
-class SmaCoils:
+class SmaCoils(CommandDrive):
     """The ``sma`` group's drive: one coil along each finger, heated or cooling (first order,
     :class:`graspkit.mechanics.SmaCoil`), its opening torque on every joint of the finger.
 
@@ -131,7 +131,6 @@ class SmaCoils:
     """
 
     group = "sma"
-    channels: tuple[str, ...] = ()
 
     def __init__(self, spec: SmaSpec, timestep_s: float) -> None:
         self.spec = spec
@@ -159,22 +158,6 @@ class SmaCoils:
             raise InvalidValueError("sma command", command, "a change at a segment's start")
         for coil in self.coils.values():
             coil.heated = command.heated
-
-    def control_index(self, channel: str) -> int:
-        """No set-point channels: the coils take commands only."""
-        raise UnknownNameError("sma channel", channel, ())
-
-    def offset(self, channel: str) -> float:
-        """No set-point channels."""
-        raise UnknownNameError("sma channel", channel, ())
-
-    def setpoint(self, channel: str) -> float:
-        """No set-point channels."""
-        raise UnknownNameError("sma channel", channel, ())
-
-    def hold(self, channel: str, value: float) -> None:
-        """No set-point channels."""
-        raise UnknownNameError("sma channel", channel, ())
 
     @property
     def law(self) -> Callable[[], None] | None:

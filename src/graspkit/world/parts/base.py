@@ -13,12 +13,13 @@ from typing import TYPE_CHECKING, Protocol
 import numpy as np
 
 from graspkit.control.command import Command
+from graspkit.errors import UnknownNameError
 from graspkit.world.mjcf import Mjcf
 
 if TYPE_CHECKING:
     from graspkit.world.backend import MujocoWorld
 
-__all__ = ["Drive", "ScenePart"]
+__all__ = ["CommandDrive", "Drive", "ScenePart"]
 
 
 class Drive(Protocol):
@@ -120,3 +121,34 @@ class ScenePart(Protocol):
     def describe(self) -> dict[str, object]:
         """Parameters for the trace metadata."""
         ...
+
+
+class CommandDrive:
+    """The parts of a drive that takes commands only: no set-point channels (a subclass sets
+    ``group``), nothing open-loop unless it says so."""
+
+    group: str
+    channels: tuple[str, ...] = ()
+
+    def control_index(self, channel: str) -> int:
+        """No set-point channels."""
+        raise UnknownNameError(f"{self.group} channel", channel, ())
+
+    def offset(self, channel: str) -> float:
+        """No set-point channels."""
+        raise UnknownNameError(f"{self.group} channel", channel, ())
+
+    def setpoint(self, channel: str) -> float:
+        """No set-point channels."""
+        raise UnknownNameError(f"{self.group} channel", channel, ())
+
+    def hold(self, channel: str, value: float) -> None:
+        """No set-point channels."""
+        raise UnknownNameError(f"{self.group} channel", channel, ())
+
+    def tracks(self, steps: int) -> Sequence[tuple[int, list[float]]]:
+        """Nothing open-loop."""
+        return ()
+
+    def advance(self, steps: int) -> None:
+        """Nothing to advance."""
