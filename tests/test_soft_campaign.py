@@ -227,3 +227,28 @@ def test_live_prediction_is_written_to_the_trace(tmp_path) -> None:
         assert 0.0 <= prediction["success_probability"] <= 1.0
         assert prediction["predictor"] == str(path.resolve())
     assert summary.live_prediction is not None and summary.live_prediction["grasps"] == 2
+
+
+def test_a_format_1_campaign_still_loads(campaign, tmp_path) -> None:
+    """Campaigns recorded before the shared engine (phase ``close_gripper``, format 1) load
+    into the same data set."""
+    import pyarrow as pa
+
+    from graspkit.trace.io import write_folder
+
+    out, _ = campaign
+    old = tmp_path / "old"
+    for folder in grasp_folders(out):
+        trace = read_trace(folder)
+        phases = trace.table["phase"].combine_chunks()
+        names = [{"close": "close_gripper"}.get(n, n) for n in phases.dictionary.to_pylist()]
+        renamed = pa.DictionaryArray.from_arrays(phases.indices, pa.array(names))
+        table = trace.table.set_column(
+            trace.table.schema.get_field_index("phase"), "phase", renamed
+        )
+        meta = {**trace.meta, "format": "graspkit-trace/1"}
+        write_folder(old / "grasps" / folder.name, table, meta)
+    new, then = load_campaign(out), load_campaign(old)
+    np.testing.assert_array_equal(new.cg, then.cg)
+    np.testing.assert_array_equal(new.sl, then.sl)
+    np.testing.assert_array_equal(new.success, then.success)

@@ -27,6 +27,7 @@ if TYPE_CHECKING:
 __all__ = [
     "GraspReport",
     "Overrides",
+    "Reproduction",
     "dataset",
     "episode_config",
     "grasp",
@@ -36,6 +37,8 @@ __all__ = [
     "names",
     "object_rows",
     "parse_overrides",
+    "reproduce",
+    "reproduce_work",
     "require",
     "resolve_object",
     "rig_rows",
@@ -261,6 +264,39 @@ def dataset(
     if not isinstance(the_rig, CampaignRig):
         raise GraspkitError(f"rig {rig!r} lists 'dataset' but records no campaigns")
     return run_campaign(the_rig, out, grasps, seed, workers, study, progress, predictor)
+
+
+@dataclass(frozen=True)
+class Reproduction:
+    """A paper's experiments rerun: the report as JSON, its tables and the files written."""
+
+    results: dict[str, object]
+    tables: list[Any]
+    files: list[Path]
+
+
+def reproduce(
+    rig: str, seeds: int, out: str | Path, progress: Callable[[str, int], None] | None = None
+) -> Reproduction:
+    """Run the experiments of a rig's seed paper, write figures and data under
+    ``out/<rig>/``; the tables put the paper's values beside ours."""
+    from graspkit.experiments import EXPERIMENTS
+
+    require(rig, "reproduce")
+    if seeds < 1:
+        raise InvalidValueError("seeds", seeds, "at least 1")
+    entry = EXPERIMENTS[rig]
+    report = entry.run(seeds, progress or (lambda _what, _n: None))
+    files = entry.write(report, Path(out) / rig)
+    return Reproduction(entry.to_dict(report), entry.tables(report), files)
+
+
+def reproduce_work(rig: str, seeds: int) -> tuple[str, int]:
+    """What a reproduction is and how many progress ticks it makes (for a progress bar)."""
+    from graspkit.experiments import EXPERIMENTS
+
+    entry = EXPERIMENTS[require(rig, "reproduce").name]
+    return entry.description, entry.work_units(seeds)
 
 
 def names(text: str, valid: Sequence[str], kind: str) -> list[str]:

@@ -6,18 +6,15 @@ Only Typer and Rich load at start; every command imports what it uses.
 from __future__ import annotations
 
 import functools
-import json
-import math
 import sys
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any, TypeVar
 
 import typer
-from rich.console import Console
 from rich.table import Table
 
+from graspkit.console import bar, fmt, out_console, pct, print_json, print_quantities
 from graspkit.errors import GraspkitError
 
 __all__ = ["app", "main"]
@@ -29,7 +26,6 @@ app = typer.Typer(
     no_args_is_help=True,
     pretty_exceptions_enable=False,
 )
-out_console = Console(width=None if sys.stdout.isatty() else 160)
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -61,49 +57,6 @@ def _guard(command: F) -> F:
     return wrapper  # type: ignore[return-value]
 
 
-def _print_json(value: object) -> None:
-    from graspkit.trace.jsonable import jsonable
-
-    sys.stdout.write(json.dumps(jsonable(value), allow_nan=False) + "\n")
-
-
-def _fmt(value: object) -> str:
-    if isinstance(value, float):
-        return "n/a" if math.isnan(value) else f"{value:.4g}"
-    return "n/a" if value is None else str(value)
-
-
-def _pct(value: object) -> str:
-    if not isinstance(value, int | float) or math.isnan(value):
-        return "n/a"
-    return f"{100 * value:.1f} %"
-
-
-def _print_quantities(title: str, summary: dict[str, Any]) -> None:
-    table = Table(title=title)
-    table.add_column("quantity")
-    table.add_column("value", justify="right")
-    for key, value in summary.items():
-        table.add_row(key, _fmt(value))
-    out_console.print(table)
-
-
-@contextmanager
-def _bar(description: str, total: int | None = None) -> Iterator[Callable[..., None]]:
-    """A Rich progress bar on stderr; yields ``update(advance=, total=, description=)``."""
-    from rich.progress import MofNCompleteColumn, Progress, TimeElapsedColumn, TimeRemainingColumn
-
-    columns = (
-        *Progress.get_default_columns()[:2],
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-    )
-    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
-        task = bar.add_task(description, total=total)
-        yield functools.partial(bar.update, task)
-
-
 @app.command("objects")
 @_guard
 def objects_command(
@@ -118,7 +71,7 @@ def objects_command(
 
     rows = object_rows(catalog, rig)
     if as_json:
-        _print_json({row["name"]: row for row in rows})
+        print_json({row["name"]: row for row in rows})
         return
     table = Table(title="object catalog (sources: graspkit objects --json)")
     headers: tuple[str, ...] = ("name", "shape", "size [mm]", "mass [g]", "friction")
@@ -152,7 +105,7 @@ def rigs_command(as_json: JsonOpt = False) -> None:
 
     rows = rig_rows()
     if as_json:
-        _print_json(rows)
+        print_json(rows)
         return
     table = Table(title="rigs")
     for column in ("name", "source", "description", "sensors", "controllers", "force [N]"):
@@ -202,13 +155,13 @@ def grasp_command(
     )
     summary = report.summary()
     if as_json:
-        _print_json(summary)
+        print_json(summary)
         return
     table = Table(title=f"grasp: {object_name} on {rig} with {summary['controller']}")
     table.add_column("label")
     table.add_column("value", justify="right")
     for key, value in report.result.labels.to_dict().items():
-        table.add_row(key, _fmt(value))
+        table.add_row(key, fmt(value))
     out_console.print(table)
     files = ", ".join(sorted(p.name for p in report.folder.iterdir()))
     out_console.print(f"report written to {report.folder}/ ({files})")
@@ -240,9 +193,9 @@ def min_force_command(
 
         summary["folder"] = str(write_episode(result.episode, out, snapshot=False))
     if as_json:
-        _print_json(summary)
+        print_json(summary)
         return
-    _print_quantities(f"minimum grip force: {object_name} on {rig}", summary)
+    print_quantities(f"minimum grip force: {object_name} on {rig}", summary)
 
 
 @app.command("reproduce")
@@ -256,27 +209,27 @@ def reproduce_command(
     as_json: JsonOpt = False,
 ) -> None:
     """Regenerate a seed paper's experiments, each beside the paper's values."""
-    from graspkit.api import require
-    from graspkit.experiments import EXPERIMENTS
+    from graspkit.api import reproduce, reproduce_work
 
-    require(experiment, "reproduce")
-    entry = EXPERIMENTS[experiment]
-    with _bar(entry.description, entry.work_units(seeds)) as update:
-        report = entry.run(
-            seeds, lambda what, n: update(advance=n, description=f"{experiment}: {what}")
+    description, work = reproduce_work(experiment, seeds)
+    with bar(description, work) as update:
+        done = reproduce(
+            experiment,
+            seeds,
+            out,
+            lambda what, n: update(advance=n, description=f"{experiment}: {what}"),
         )
-    paths = entry.write(report, out / experiment)
     if as_json:
-        _print_json(entry.to_dict(report))
+        print_json(done.results)
         return
-    for text in entry.tables(report):
+    for text in done.tables:
         table = Table(title=text.title)
         for header in text.headers:
             table.add_column(header)
         for row in text.rows:
             table.add_row(*row)
         out_console.print(table)
-    out_console.print(f"figures and data in {out / experiment}/ ({len(paths)} files)")
+    out_console.print(f"figures and data in {out / experiment}/ ({len(done.files)} files)")
 
 
 @app.command("train-anfis")
@@ -296,14 +249,14 @@ def train_anfis_command(
     from graspkit.experiments.slip_anfis.training import train_and_save
 
     names = [n.strip() for n in objects.split(",") if n.strip()]
-    with _bar("hand-release trials", len(names) * seeds) as update:
+    with bar("hand-release trials", len(names) * seeds) as update:
         summary = train_and_save(
             names, seeds, radius, out, lambda what, n: update(advance=n, description=what)
         )
     if as_json:
-        _print_json(summary)
+        print_json(summary)
         return
-    _print_quantities("ANFIS trained on successful simulated grasps", summary)
+    print_quantities("ANFIS trained on successful simulated grasps", summary)
     out_console.print(
         f"use it with: graspkit grasp tomato --rig slip-anfis --set controller.model={out}"
     )
@@ -333,7 +286,7 @@ def dataset_command(
     """Record a grasp campaign: one trace per grasp, resumable, on every core."""
     from graspkit.api import dataset
 
-    with _bar(f"{rig} grasps", grasps) as update:
+    with bar(f"{rig} grasps", grasps) as update:
         summary = dataset(
             rig,
             out,
@@ -346,32 +299,32 @@ def dataset_command(
         )
     result = {**summary.to_dict(), "folder": str(out)}
     if as_json:
-        _print_json(result)
+        print_json(result)
         return
     paper = summary.reference or {}
     table = Table(title=f"{rig} campaign: {summary.grasps} grasps in {out}")
     for column in ("quantity", "ours", "paper"):
         table.add_column(column, justify="right")
-    table.add_row("grasps", str(summary.grasps), _fmt(paper.get("grasps")))
-    table.add_row("success rate", _pct(summary.success_rate), _pct(paper.get("success_rate")))
+    table.add_row("grasps", str(summary.grasps), fmt(paper.get("grasps")))
+    table.add_row("success rate", pct(summary.success_rate), pct(paper.get("success_rate")))
     table.add_row(
         "stability rate (of lifted)",
-        _pct(summary.stability_rate),
-        _pct(paper.get("stability_rate")),
+        pct(summary.stability_rate),
+        pct(paper.get("stability_rate")),
     )
     if summary.live_prediction is not None:
         from graspkit.learn.paper import PAPER_NOVEL_OBJECTS
 
         for key in ("success_accuracy", "stability_accuracy"):
-            paper_live = f"{_pct(PAPER_NOVEL_OBJECTS[key])} (novel objects)"
+            paper_live = f"{pct(PAPER_NOVEL_OBJECTS[key])} (novel objects)"
             name = f"live {key.replace('_', ' ')}"
-            table.add_row(name, _pct(summary.live_prediction[key]), paper_live)
+            table.add_row(name, pct(summary.live_prediction[key]), paper_live)
     out_console.print(table)
     objects = Table(title="per object")
     for column in ("object", "grasps", "success rate"):
         objects.add_column(column, justify="right")
     for name, row in summary.per_object.items():
-        objects.add_row(name, str(int(row["grasps"])), _pct(row["success_rate"]))
+        objects.add_row(name, str(int(row["grasps"])), pct(row["success_rate"]))
     out_console.print(objects)
 
 
@@ -407,7 +360,7 @@ def learn_command(
     """Predict grasp success and stability beside seed 004 (Table I, Figs. 4, 7, 8, 11)."""
     from graspkit.api import learn
 
-    with _bar("grasp-outcome study") as update:
+    with bar("grasp-outcome study") as update:
         results, paths = learn(
             rig,
             data,
@@ -422,7 +375,7 @@ def learn_command(
             lambda what, n, total: update(advance=n, total=total, description=what),
         )
     if as_json:
-        _print_json(results)
+        print_json(results)
         return
     from graspkit.learn.report import study_tables
 
@@ -451,9 +404,9 @@ def train_predictor_command(
 
     summary = train_predictor(rig, data, out, model, phase, seed, max_epochs, overwrite)
     if as_json:
-        _print_json(summary)
+        print_json(summary)
         return
-    _print_quantities(f"{rig} live predictor", summary)
+    print_quantities(f"{rig} live predictor", summary)
     out_console.print(f"use it with: graspkit dataset {rig} --predictor {out} --out DIR")
 
 

@@ -21,6 +21,7 @@ from graspkit.control.base import Controller, Observation
 from graspkit.control.command import Command, Commands
 from graspkit.episode.disturbance import Disturbance
 from graspkit.episode.phases import PHASE_CODES, Phase
+from graspkit.episode.record import StepArrays, step_arrays
 from graspkit.episode.segments import Segment
 from graspkit.errors import InvalidValueError, SimulationError, UnknownNameError
 from graspkit.sensors.base import Counts, Sensor, Values
@@ -29,41 +30,9 @@ if TYPE_CHECKING:
     from graspkit.world.backend import MujocoWorld
     from graspkit.world.parts.base import Drive
 
-__all__ = ["CommandLog", "StepArrays", "StepLoop"]
+__all__ = ["StepLoop"]
 
 _CLOCK_TOLERANCE_S = 1e-9  # a sample due at t is taken at the first step with k dt >= t - this
-
-
-@dataclass(frozen=True)
-class CommandLog:
-    """One actuator group's commands, one row per physics step (held between changes).
-
-    Attributes:
-        modes: The mode names, in the order first seen.
-        mode: Per step, the index into ``modes`` (-1 before the first command).
-        values: Per step, the command's values (NaN before the first), shape (steps, width).
-    """
-
-    modes: tuple[str, ...]
-    mode: np.ndarray
-    values: np.ndarray
-
-
-@dataclass(frozen=True)
-class StepArrays:
-    """One row per physics step: row ``k`` holds the state after step ``k`` (time ``k dt``) and
-    the commands applied from then on. Sensor values, commands and status hold until they
-    change."""
-
-    time_s: np.ndarray
-    phase: np.ndarray
-    truth: np.ndarray
-    counts: np.ndarray
-    values: np.ndarray
-    fresh: np.ndarray
-    commands: dict[str, CommandLog]
-    drives: dict[str, np.ndarray]
-    status: dict[str, np.ndarray]
 
 
 class StepLoop:
@@ -381,52 +350,7 @@ class StepLoop:
 
     def finish(self) -> StepArrays:
         """Trim to the steps run and fill held values forward."""
-        n, n_channels = self.k, len(self.channels)
-        rows = np.arange(n)
-        counts = np.zeros((n, n_channels), dtype=np.int64)
-        values = np.zeros((n, n_channels))
-        fresh = np.zeros((n, n_channels), dtype=bool)
-        for j, samples in enumerate(self.samples):
-            if not samples:
-                continue
-            at = np.array([s[0] for s in samples])
-            cols = self.slices[j]
-            counts[at, cols] = np.array([s[1] for s in samples], dtype=np.int64)
-            values[at, cols] = np.array([s[2] for s in samples], dtype=np.float64)
-            fresh[at, cols] = True
-        last = np.maximum.accumulate(np.where(fresh, rows[:, None], 0), axis=0)
-        columns = np.arange(n_channels)
-        phase = np.zeros(n, dtype=np.int8)
-        for start, code in self.phase_starts:
-            phase[start:] = code
-        return StepArrays(
-            time_s=rows * self.dt,
-            phase=phase,
-            truth=self.truth[:n],
-            counts=counts[last, columns],
-            values=values[last, columns],
-            fresh=fresh,
-            commands={g: _command_log(log, n) for g, log in self.command_log.items()},
-            drives={
-                f"{group}.{name}": column[:n]
-                for group, drive in self.world.drives.items()
-                for name, column in drive.columns().items()
-            },
-            status=self._status_columns(n),
-        )
-
-    def _status_columns(self, n: int) -> dict[str, np.ndarray]:
-        """Controller status as columns, held between ticks (NaN before the first)."""
-        if not self.status_rows:
-            return {}
-        keys = list(self.status_rows[0][1])
-        ticks = np.array([row for row, _ in self.status_rows])
-        table = np.array(
-            [[status[key] for key in keys] for _, status in self.status_rows], dtype=float
-        )
-        latest = np.searchsorted(ticks, np.arange(n), side="right") - 1
-        held = np.where(latest[:, None] >= 0, table[np.maximum(latest, 0)], np.nan)
-        return {key: held[:, j] for j, key in enumerate(keys)}
+        return step_arrays(self)
 
 
 def _index_or_slice(columns: list[int]) -> slice | np.ndarray:
@@ -451,14 +375,3 @@ class _Track:
         offset = self.drive.offset(self.channel)
         values = self.values[:n] + [self.values[-1]] * max(0, n - len(self.values))
         return [v - offset for v in values]
-
-
-def _command_log(log: list[tuple[int, str, tuple[float, ...]]], n: int) -> CommandLog:
-    modes = tuple(dict.fromkeys(mode for _, mode, _ in log))
-    width = max((len(v) for _, _, v in log), default=1)
-    mode = np.full(n, -1, dtype=np.int8)
-    values = np.full((n, width), np.nan)
-    for start, name, v in log:
-        mode[start:] = modes.index(name)
-        values[start:, : len(v)] = v
-    return CommandLog(modes, mode, values)

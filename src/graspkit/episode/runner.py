@@ -18,8 +18,9 @@ from graspkit.catalog.spec import ObjectSpec
 from graspkit.control.base import Controller
 from graspkit.episode.disturbance import Disturbance
 from graspkit.episode.labels import LabelRule, Labels, compute_labels
-from graspkit.episode.loop import CommandLog, StepLoop
+from graspkit.episode.loop import StepLoop
 from graspkit.episode.phases import Phase
+from graspkit.episode.record import CommandLog
 from graspkit.episode.segments import Routine
 from graspkit.sensors.base import Sensor
 from graspkit.world.scene import Scene

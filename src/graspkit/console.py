@@ -1,0 +1,65 @@
+"""What the command line prints: JSON, tables of quantities, percentages, progress bars."""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+import sys
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+
+__all__ = ["bar", "fmt", "out_console", "pct", "print_json", "print_quantities"]
+
+out_console = Console(width=None if sys.stdout.isatty() else 160)
+
+
+def print_json(value: object) -> None:
+    """One JSON object on stdout (NaN as null)."""
+    from graspkit.trace.jsonable import jsonable
+
+    sys.stdout.write(json.dumps(jsonable(value), allow_nan=False) + "\n")
+
+
+def fmt(value: object) -> str:
+    """A value for a table cell."""
+    if isinstance(value, float):
+        return "n/a" if math.isnan(value) else f"{value:.4g}"
+    return "n/a" if value is None else str(value)
+
+
+def pct(value: object) -> str:
+    """A fraction as a percentage (n/a for none)."""
+    if not isinstance(value, int | float) or math.isnan(value):
+        return "n/a"
+    return f"{100 * value:.1f} %"
+
+
+def print_quantities(title: str, summary: dict[str, Any]) -> None:
+    """A two-column table of a summary."""
+    table = Table(title=title)
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    for key, value in summary.items():
+        table.add_row(key, fmt(value))
+    out_console.print(table)
+
+
+@contextmanager
+def bar(description: str, total: int | None = None) -> Iterator[Callable[..., None]]:
+    """A Rich progress bar on stderr; yields ``update(advance=, total=, description=)``."""
+    from rich.progress import MofNCompleteColumn, Progress, TimeElapsedColumn, TimeRemainingColumn
+
+    columns = (
+        *Progress.get_default_columns()[:2],
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TimeRemainingColumn(),
+    )
+    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task(description, total=total)
+        yield functools.partial(bar.update, task)
