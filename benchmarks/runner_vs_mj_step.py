@@ -29,9 +29,12 @@ def _episode(name: str) -> Episode:
     return rig.build(EpisodeSetup(rig, obj, rig.controller()))
 
 
-def _recorded(name: str) -> tuple[str, dict[str, np.ndarray], np.ndarray, np.ndarray]:
-    """The episode's scene, its start state and every step's inputs."""
+def _recorded(
+    name: str,
+) -> tuple[str, dict[str, np.ndarray], np.ndarray, np.ndarray, np.ndarray]:
+    """The episode's scene, its start state, every step's inputs and its final ``qpos``."""
     start: dict[str, np.ndarray] = {}
+    final: list[np.ndarray] = []
     ctrl: list[np.ndarray] = []
     qfrc: list[np.ndarray] = []
 
@@ -46,13 +49,16 @@ def _recorded(name: str) -> tuple[str, dict[str, np.ndarray], np.ndarray, np.nda
             step(model, data)
 
         world.physics_step = recording
+        final.append(d.qpos)  # the engine's state array: holds the last state at the end
 
     episode = _episode(name)
     simulate(episode, hook)
-    return episode.scene.xml, start, np.array(ctrl), np.array(qfrc)
+    return episode.scene.xml, start, np.array(ctrl), np.array(qfrc), final[0].copy()
 
 
-def _bare(xml: str, start: dict[str, np.ndarray], ctrl: np.ndarray, qfrc: np.ndarray) -> float:
+def _bare(
+    xml: str, start: dict[str, np.ndarray], ctrl: np.ndarray, qfrc: np.ndarray
+) -> tuple[float, np.ndarray]:
     model = mujoco.MjModel.from_xml_string(xml)
     data = mujoco.MjData(model)
     data.qpos[:], data.qvel[:], data.ctrl[:] = start["qpos"], start["qvel"], start["ctrl"]
@@ -63,7 +69,7 @@ def _bare(xml: str, start: dict[str, np.ndarray], ctrl: np.ndarray, qfrc: np.nda
         data.ctrl[:] = c
         data.qfrc_applied[:] = q
         step(model, data)
-    return time.perf_counter() - began
+    return time.perf_counter() - began, data.qpos.copy()
 
 
 def _engine(name: str) -> float:
@@ -83,17 +89,22 @@ def main(argv: list[str] | None = None) -> None:
     print(f"mujoco {mujoco.__version__}; best of {repeats}, engine and bare interleaved")
     print(
         f"{'rig':12s} {'steps':>6s} {'engine [steps/s]':>17s} {'bare mj_step':>13s} {'ratio':>6s}"
+        f" {'replay':>7s}"
     )
     for name in args.rigs:
-        xml, start, ctrl, qfrc = _recorded(name)
+        xml, start, ctrl, qfrc, final = _recorded(name)
         ours: list[float] = []
         bare: list[float] = []
         for _ in range(repeats):  # interleaved, so a busy machine slows both alike
             ours.append(_engine(name))
-            bare.append(_bare(xml, start, ctrl, qfrc))
+            seconds, replayed = _bare(xml, start, ctrl, qfrc)
+            bare.append(seconds)
+        exact = "exact" if np.array_equal(replayed, final) else "DIFFERS"  # same scene, inputs
         steps = len(ctrl)
         engine, plain = steps / min(ours), steps / min(bare)
-        print(f"{name:12s} {steps:6d} {engine:17.0f} {plain:13.0f} {engine / plain:6.2f}")
+        print(
+            f"{name:12s} {steps:6d} {engine:17.0f} {plain:13.0f} {engine / plain:6.2f} {exact:>7s}"
+        )
 
 
 if __name__ == "__main__":

@@ -28,8 +28,20 @@ def _starts_light(stdout: str) -> None:
     assert len(rows) == 3 and all(row.rstrip().endswith(" -") for row in rows), stdout
 
 
+def _replays_exactly(stdout: str) -> None:
+    """Every rig's bare replay ends in the engine's final state, so the two loops compared
+    computed the same trajectory."""
+    rows = [
+        line.split()
+        for line in stdout.splitlines()
+        if line.split()[:1] in (["parallel"], ["slip-anfis"], ["soft-skin"])
+    ]
+    assert [r[0] for r in rows] == ["parallel", "slip-anfis", "soft-skin"], stdout
+    assert all(r[-1] == "exact" for r in rows), stdout
+
+
 CHECKS = {
-    "runner_vs_mj_step.py": _has("parallel", "slip-anfis", "soft-skin", "ratio"),
+    "runner_vs_mj_step.py": _replays_exactly,
     "slip_detector_anfis.py": _has("detector + ANFIS per tick", "detection lead"),
     "soft_skin.py": _has("campaign: 2 grasps on 1 workers"),
     "startup.py": _starts_light,

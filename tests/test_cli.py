@@ -131,7 +131,9 @@ def test_object_too_wide_for_the_gripper(tmp_path: Path):
 def test_soft_skin_is_listed_as_a_rig():
     rigs = {r["name"]: r for r in json.loads(run("rigs", "--json").stdout)}
     assert rigs["soft-skin"]["source"] == "seed 004"
-    assert len(rigs["soft-skin"]["channels"]) == 28
+    assert set(rigs) == {"parallel", "slip-anfis", "soft-skin"}
+    assert len({frozenset(r) for r in rigs.values()}) == 1  # one row shape for every rig
+    assert len(rigs["soft-skin"]["sensors"]) == 29  # 28 skin channels and the scale
 
 
 def test_dataset_command_records_a_campaign(tmp_path: Path):

@@ -5,22 +5,19 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from graspkit.control.command import JAW, DriveMode, GripCommand
-from graspkit.episode import EpisodeSetup
+from graspkit.episode import EpisodeSetup, Phase
+from graspkit.episode.runner import simulate
 from graspkit.world.backend import MujocoWorld
 
 
 def test_contact_sensor_equals_summed_contact_forces(catalog, rig):
     obj = catalog["wooden_block"]  # a box: several contacts per pad
-    episode = rig.build(EpisodeSetup(rig, obj, rig.controller("open-loop", 3.0)))
-    world = MujocoWorld(episode.scene)
+    phases = (Phase.APPROACH, Phase.CLOSE, Phase.SQUEEZE)  # ends pressing on the table
+    setup = EpisodeSetup(rig, obj, rig.controller("open-loop", 3.0), phases=phases)
+    worlds: list[MujocoWorld] = []
+    simulate(rig.build(setup), worlds.append)
+    world = worlds[0]
     m, d = world.model, world.data
-    grasp_z = obj.half_height_m + rig.gripper.wrist_to_pad_m + 0.003
-    start_z = float(m.body("mount").pos[2])
-    d.ctrl[world.drives["mount"].control_index("z")] = grasp_z - start_z
-    world.drives[JAW].command(GripCommand(DriveMode.FORCE, 3.0))
-    for _ in range(1500):
-        world.step()
     mujoco.mj_forward(m, d)
     f6 = np.zeros(6)
     pad = m.geom("pad_l").id

@@ -35,6 +35,7 @@ from graspkit.episode import (
 from graspkit.rigs.base import ControllerFactory, RigSupport
 from graspkit.sensors import calibrated_fsr
 from graspkit.sensors.base import Sensor
+from graspkit.sensors.gauge import DisplacementGauge
 from graspkit.trace import episode_table, read_trace, write_folder
 from graspkit.trace.format import episode_meta
 from graspkit.world.mjcf import Mjcf
@@ -90,24 +91,32 @@ class Pusher:
         return {"part": "pusher"}
 
 
-class PushUntilFirm:
-    """A controller of the toy: once the force plate reads 0.5 N, hold the finger where it is."""
+class PushWhileTouching:
+    """A controller of the toy: while the force plate feels the box, step the finger on at
+    40 mm/s from where its encoder read it at the start; when it loses the box, stop there."""
 
-    name = "push-until-firm"
+    name = "push-while-touching"
     period_s = 0.01
+    step_m = 0.0004  # per tick
+
+    def __init__(self) -> None:
+        self.target_m = math.nan
 
     def reset(self, obs: Observation) -> Commands:
+        self.target_m = obs.readings["encoder"]
         return self.update(obs)
 
     def update(self, obs: Observation) -> Commands:
-        return {}
+        if obs.readings["plate"] >= 0.2:
+            self.target_m += self.step_m
+        return {"finger": JointTargets((self.target_m,))}
 
     def describe(self) -> dict[str, object]:
         return {"name": self.name}
 
 
 def _controller(force_n: float, options: Mapping[str, str], limit: float) -> Controller:
-    return PushUntilFirm()
+    return PushWhileTouching()
 
 
 @dataclass(frozen=True)
@@ -124,14 +133,14 @@ class PusherRig:
 
     @property
     def controllers(self) -> Mapping[str, ControllerFactory]:
-        return {"push-until-firm": _controller}
+        return {"push-while-touching": _controller}
 
     @property
     def default_controller(self) -> str:
-        return "push-until-firm"
+        return "push-while-touching"
 
     def controller(self, name=None, force_n=None, options=None, max_force_n=None) -> Controller:  # type: ignore[no-untyped-def]
-        return PushUntilFirm()
+        return PushWhileTouching()
 
     def catalog(self, extra: object = None) -> Catalog:
         return Catalog({"box": BOX})
@@ -140,7 +149,8 @@ class PusherRig:
         box = PlacedObject(setup.obj, 0.0, 0.0, quat_about_z(0.0), setup.obj.half_height_m)
         scene = compose("toy-pusher", [Table(), PlacedObjects([box]), Pusher()])
         sensors: list[Sensor] = [
-            calibrated_fsr("plate", "finger_force_n", np.random.default_rng(0))
+            calibrated_fsr("plate", "finger_force_n", np.random.default_rng(0)),
+            DisplacementGauge("encoder", "finger_x_m", 1e-5, rate_hz=30.0),  # a joint encoder
         ]
         routine = (
             Segment(Phase.APPROACH, 1.0, motions={"finger.x": Ramp(to=0.035)}),
@@ -150,13 +160,7 @@ class PusherRig:
                 motions={"finger.x": Slew(0.02, 0.1)},
                 until=ReadingAtLeast(("plate",), 0.7),
             ),
-            Segment(
-                Phase.HOLD,
-                0.5,
-                motions={"finger.x": Ramp(by=0.02)},
-                controlled=True,
-                requires=("contact",),
-            ),
+            Segment(Phase.HOLD, 0.5, controlled=True, requires=("contact",)),
             Segment(Phase.RELEASE, 0.5, motions={"finger.x": Ramp(to=0.0)}),
         )
         rule = LabelRule(finger_forces=("finger_force_n",), rise_m=0.01, rest_phase=None)
@@ -182,10 +186,28 @@ def test_a_rig_defined_in_a_test_file_runs_on_the_engine(pushed: EpisodeResult) 
     events = [e["event"] for e in pushed.events]
     assert "contact" in events and "no_contact" not in events
     assert pushed.labels.contact and not pushed.labels.success  # pressed on, never lifted
-    x = pushed.truth_column("object_pos_x")
-    assert 0.015 < x.max() < 0.025  # pushed 20 mm along the table, after contact
     hold = np.flatnonzero(pushed.phase == PHASE_CODES[Phase.HOLD])
     assert hold.size == 250 and pushed.fresh[:, 0].mean() == pytest.approx(0.2, abs=0.01)
+    # the controller drove the finger group: 50 ticks of 0.4 mm while touching the box
+    log = pushed.commands["finger"]
+    assert log.modes == ("position",)
+    targets = log.values[hold, 0]
+    assert targets[-1] - targets[0] == pytest.approx(0.0196, abs=0.0012)
+    finger, box = pushed.truth_column("finger_x_m"), pushed.truth_column("object_pos_x")
+    pushed_m = box[hold[-1]] - box[hold[0]]
+    assert pushed_m > 0.012  # the servo lags its set-point by a few mm at this pace
+    assert pushed_m == pytest.approx(finger[hold[-1]] - finger[hold[0]], abs=0.002)
+
+
+def test_sensor_clocks_keep_their_rate_on_the_physics_step(pushed: EpisodeResult) -> None:
+    """The plate at 100 Hz samples every 5th step; the encoder at 30 Hz on 2 ms steps every
+    16 or 17 (the first step at or after each tick of its own clock)."""
+    plate, encoder = (np.flatnonzero(pushed.fresh[:, j]) for j in range(2))
+    assert set(np.diff(plate)) == {5}
+    assert set(np.diff(encoder)) == {16, 17}
+    duration_s = len(pushed.time_s) * 0.002
+    assert len(encoder) == math.ceil(duration_s * 30.0 - 1e-9)
+    assert np.all(np.abs(encoder * 0.002 - np.arange(len(encoder)) / 30.0) < 0.002)
 
 
 def test_the_toy_writes_and_reads_the_common_trace(tmp_path: Path, pushed: EpisodeResult) -> None:
@@ -259,7 +281,7 @@ def test_bad_motions_and_segments_are_refused(make) -> None:  # type: ignore[no-
         make()
 
 
-def test_a_controller_can_command_a_group_of_joints() -> None:
+def test_a_joint_group_refuses_a_command_of_the_wrong_width() -> None:
     servos = PositionServos("arm", {"a": "a", "b": "b"})
     with pytest.raises(Exception, match="JointTargets of 2"):
         servos.command(JointTargets((0.1,)))
@@ -291,6 +313,18 @@ def test_controllers_and_detectors_import_nothing_from_the_world(folder: str) ->
     for path in files:
         bad = [n for n in _imports(path) if n.startswith(("graspkit.world", "graspkit.episode"))]
         assert not bad, f"{path.relative_to(SRC)} imports {bad}"
+
+
+RIG_OWN = ("graspkit.soft", "graspkit.rigs.", "graspkit.experiments.", "graspkit.learn.paper")
+
+
+@pytest.mark.parametrize("module", ["cli.py", "api.py", "console.py"])
+def test_the_command_layer_imports_no_rig_of_its_own(module: str) -> None:
+    """The CLI and the API reach a rig through the registry and its capabilities only."""
+    # train-anfis is the ANFIS controller's own command: it takes no rig
+    allowed = ("graspkit.rigs.capabilities", "graspkit.experiments.slip_anfis.training")
+    bad = [n for n in _imports(SRC / module) if n.startswith(RIG_OWN) and not n.startswith(allowed)]
+    assert not bad, bad
 
 
 def test_nothing_above_the_rigs_names_a_rig() -> None:

@@ -227,6 +227,8 @@ def test_live_prediction_is_written_to_the_trace(tmp_path) -> None:
         assert 0.0 <= prediction["success_probability"] <= 1.0
         assert prediction["predictor"] == str(path.resolve())
     assert summary.live_prediction is not None and summary.live_prediction["grasps"] == 2
+    with pytest.raises(InvalidValueError, match="predictor"):  # resumed without it: refused
+        run_campaign(RIG, tmp_path / "live", 3, seed=5, workers=1)
 
 
 def test_a_format_1_campaign_still_loads(campaign, tmp_path) -> None:

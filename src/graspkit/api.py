@@ -23,6 +23,7 @@ if TYPE_CHECKING:
     from graspkit.episode.min_force import MinForceResult
     from graspkit.episode.runner import EpisodeResult
     from graspkit.rigs import Rig
+    from graspkit.rigs.capabilities import LearningRig
 
 __all__ = [
     "GraspReport",
@@ -42,6 +43,7 @@ __all__ = [
     "require",
     "resolve_object",
     "rig_rows",
+    "train_anfis",
     "train_predictor",
 ]
 
@@ -129,7 +131,8 @@ def episode_config(overrides: Mapping[str, str], base: Any) -> Any:
         try:
             value = kind(raw)
         except (TypeError, ValueError):
-            raise InvalidValueError(f"episode.{key}", raw, f"a {kind.__name__}") from None
+            what = {"int": "a whole number", "float": "a number"}.get(kind.__name__, kind.__name__)
+            raise InvalidValueError(f"episode.{key}", raw, what) from None
         if isinstance(value, float) and math.isnan(value):
             raise InvalidValueError(f"episode.{key}", raw, "a number")
         changes[key] = value
@@ -233,18 +236,17 @@ def min_force(
     start_n: float | None = None,
 ) -> MinForceResult:
     """Run the minimum-grip-force search of seed 003 on one object."""
-    from graspkit.episode.min_force import find_min_force
-    from graspkit.rigs.jaw import JawRig
+    from graspkit.rigs.capabilities import ForceSearchRig
 
     the_rig = require(rig, "min-force")
-    if not isinstance(the_rig, JawRig):
-        raise GraspkitError(f"rig {rig!r} has no force set-point for a minimum-force search")
+    if not isinstance(the_rig, ForceSearchRig):
+        raise GraspkitError(f"rig {rig!r} lists 'min-force' but has no force search")
     overrides, obj, config = _resolve(the_rig, object_name, seed, catalog, assignments)
     if overrides.controller:
         raise UnknownNameError(
             "option", next(iter(overrides.controller)), (), "of the minimum-force search"
         )
-    return find_min_force(the_rig, obj, config, seed, start_n)
+    return the_rig.min_force(obj, config, seed, start_n)
 
 
 def dataset(
@@ -299,6 +301,21 @@ def reproduce_work(rig: str, seeds: int) -> tuple[str, int]:
     return entry.description, entry.work_units(seeds)
 
 
+def train_anfis(
+    objects: str,
+    seeds: int,
+    radius: float,
+    out: str | Path,
+    progress: Callable[[str, int], None] | None = None,
+) -> dict[str, object]:
+    """Train the slip-anfis rig's ANFIS on successful simulated grasps of comma-separated
+    catalog ``objects`` (seed 003, sec. 2.4), save it to ``out``; its summary."""
+    from graspkit.experiments.slip_anfis.training import train_and_save
+
+    chosen = [n.strip() for n in objects.split(",") if n.strip()]
+    return train_and_save(chosen, seeds, radius, out, progress)
+
+
 def names(text: str, valid: Sequence[str], kind: str) -> list[str]:
     """Comma-separated names, each checked against ``valid``.
 
@@ -315,6 +332,15 @@ def names(text: str, valid: Sequence[str], kind: str) -> list[str]:
 def _check_seed(seed: int) -> None:
     if seed < 0:
         raise InvalidValueError("seed", seed, "a whole number >= 0")
+
+
+def _learning(rig: str, command: str) -> LearningRig:
+    from graspkit.rigs.capabilities import LearningRig
+
+    the_rig = require(rig, command)
+    if not isinstance(the_rig, LearningRig):
+        raise GraspkitError(f"rig {rig!r} lists {command!r} but learns from no recordings")
+    return the_rig
 
 
 def learn(
@@ -337,15 +363,14 @@ def learn(
     from graspkit.learn import MODELS, Training
     from graspkit.learn.dataset import PHASES
     from graspkit.learn.report import write_study_report
-    from graspkit.soft.study import open_dataset, soft_skin_study
 
-    require(rig, "learn")
+    the_rig = _learning(rig, "learn")
     chosen = names(models, list(MODELS), "model")
     chosen_phases = names(phases, list(PHASES), "phase")
     _check_seed(seed)
-    dataset = open_dataset(data)
-    location = None if location_data is None else open_dataset(location_data)
-    results = soft_skin_study(
+    dataset = the_rig.open_dataset(data)
+    location = None if location_data is None else the_rig.open_dataset(location_data)
+    results = the_rig.study(
         dataset,
         location=location,
         models=chosen,
@@ -372,12 +397,12 @@ def train_predictor(
     """Train and save the live predictor of the rig's campaigns; its summary."""
     from graspkit.learn import Training
     from graspkit.learn.predictor import train_predictor as train
-    from graspkit.soft.study import open_dataset
 
-    require(rig, "train-predictor")
+    the_rig = _learning(rig, "train-predictor")
     _check_seed(seed)
     if Path(out).exists() and not overwrite:
         raise GraspkitError(f"{out}: exists; pass --overwrite to replace it")
-    predictor = train(open_dataset(data), model, phase, seed, Training(max_epochs=max_epochs))
+    dataset = the_rig.open_dataset(data)
+    predictor = train(dataset, model, phase, seed, Training(max_epochs=max_epochs))
     path = predictor.save(out, overwrite=overwrite)
     return {"model": model, "phase": phase, "folder": str(path), **predictor.describe()}

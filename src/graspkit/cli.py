@@ -246,12 +246,12 @@ def train_anfis_command(
     as_json: JsonOpt = False,
 ) -> None:
     """Train the slip-anfis rig's ANFIS on successful simulated grasps (seed 003, sec. 2.4)."""
-    from graspkit.experiments.slip_anfis.training import train_and_save
+    from graspkit.api import train_anfis
 
-    names = [n.strip() for n in objects.split(",") if n.strip()]
-    with bar("hand-release trials", len(names) * seeds) as update:
-        summary = train_and_save(
-            names, seeds, radius, out, lambda what, n: update(advance=n, description=what)
+    total = len([n for n in objects.split(",") if n.strip()]) * seeds
+    with bar("hand-release trials", total) as update:
+        summary = train_anfis(
+            objects, seeds, radius, out, lambda what, n: update(advance=n, description=what)
         )
     if as_json:
         print_json(summary)
@@ -313,12 +313,12 @@ def dataset_command(
         pct(paper.get("stability_rate")),
     )
     if summary.live_prediction is not None:
-        from graspkit.learn.paper import PAPER_NOVEL_OBJECTS
-
+        found = paper.get("live_prediction")
+        live: dict[str, Any] = found if isinstance(found, dict) else {}
+        on = f" ({live['on']})" if "on" in live else ""
         for key in ("success_accuracy", "stability_accuracy"):
-            paper_live = f"{pct(PAPER_NOVEL_OBJECTS[key])} (novel objects)"
             name = f"live {key.replace('_', ' ')}"
-            table.add_row(name, pct(summary.live_prediction[key]), paper_live)
+            table.add_row(name, pct(summary.live_prediction[key]), pct(live.get(key)) + on)
     out_console.print(table)
     objects = Table(title="per object")
     for column in ("object", "grasps", "success rate"):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 import json
 import math
 import sys
@@ -51,7 +50,11 @@ def print_quantities(title: str, summary: dict[str, Any]) -> None:
 
 @contextmanager
 def bar(description: str, total: int | None = None) -> Iterator[Callable[..., None]]:
-    """A Rich progress bar on stderr; yields ``update(advance=, total=, description=)``."""
+    """A Rich progress bar on stderr; yields ``update(advance=, total=, description=)``.
+
+    The bar appears at the first update, so an error raised by the checks before any work
+    starts is the only line printed.
+    """
     from rich.progress import MofNCompleteColumn, Progress, TimeElapsedColumn, TimeRemainingColumn
 
     columns = (
@@ -60,6 +63,18 @@ def bar(description: str, total: int | None = None) -> Iterator[Callable[..., No
         TimeElapsedColumn(),
         TimeRemainingColumn(),
     )
-    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
-        task = bar.add_task(description, total=total)
-        yield functools.partial(bar.update, task)
+    shown: list[tuple[Progress, Any]] = []
+
+    def update(**changes: Any) -> None:
+        if not shown:
+            progress = Progress(*columns, console=Console(stderr=True), transient=True)
+            progress.start()
+            shown.append((progress, progress.add_task(description, total=total)))
+        progress, task = shown[0]
+        progress.update(task, **changes)
+
+    try:
+        yield update
+    finally:
+        if shown:
+            shown[0][0].stop()

@@ -3,8 +3,8 @@
 Every grasp is built from its own seed (campaign seed, grasp index), so a campaign run in
 pieces, on any number of workers, or resumed after a crash gives the same grasps. A grasp's
 folder is written whole or not at all; a resumed run skips the folders already there. The
-campaign's settings (rig, seed, study, the rig's routine config) are stored in the folder and
-checked when it is resumed.
+campaign's settings (rig, seed, study, the rig's routine config, the live predictor) are stored
+in the folder and checked when it is resumed.
 """
 
 from __future__ import annotations
@@ -62,7 +62,7 @@ def run_grasp(
     return {"index": index, "object": result.setup.obj.name, **result.labels.to_dict()}
 
 
-def _settings(rig: CampaignRig, seed: int, study: str) -> dict[str, object]:
+def _settings(rig: CampaignRig, seed: int, study: str, predictor: str | None) -> dict[str, object]:
     config = rig.config
     is_config = dataclasses.is_dataclass(config) and not isinstance(config, type)
     settings: dict[str, object] = jsonable(
@@ -74,10 +74,14 @@ def _settings(rig: CampaignRig, seed: int, study: str) -> dict[str, object]:
             "config": dataclasses.asdict(config) if is_config else None,
         }
     )
+    if predictor is not None:  # absent when none: folders from before the key still resume
+        settings["predictor"] = predictor
     return settings
 
 
-def check_campaign(folder: Path, rig: CampaignRig, seed: int, study: str) -> bool:
+def check_campaign(
+    folder: Path, rig: CampaignRig, seed: int, study: str, predictor: str | None = None
+) -> bool:
     """True when ``folder`` holds nothing or this same campaign; raise for another campaign.
 
     Raises:
@@ -92,7 +96,7 @@ def check_campaign(folder: Path, rig: CampaignRig, seed: int, study: str) -> boo
         raise InvalidValueError(
             "campaign folder", str(folder), f"a readable {SETTINGS_FILE} ({err})"
         ) from None
-    wanted = _settings(rig, seed, study)
+    wanted = _settings(rig, seed, study, predictor)
     if found != wanted:
         different = sorted(
             k
@@ -138,10 +142,10 @@ def run_campaign(
     live = None if predictor is None else str(Path(predictor).resolve())
     if live is not None:
         rig.check_predictor(live)  # a bad model folder fails here, not in every worker
-    started = check_campaign(folder, rig, seed, study)
+    started = check_campaign(folder, rig, seed, study, live)
     (folder / GRASPS_DIR).mkdir(parents=True, exist_ok=True)
     if not started:
-        atomic_text(folder / SETTINGS_FILE, json.dumps(_settings(rig, seed, study)) + "\n")
+        atomic_text(folder / SETTINGS_FILE, json.dumps(_settings(rig, seed, study, live)) + "\n")
     done = {int(p.name) for p in grasp_folders(folder) if p.name.isdigit()}
     todo = [i for i in range(grasps) if i not in done]
     tick = progress or (lambda _done, _total: None)

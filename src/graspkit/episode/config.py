@@ -10,9 +10,10 @@ from graspkit.errors import InvalidValueError
 __all__ = ["EpisodeConfig", "check_config"]
 
 
-def check_config(config: object, whole: tuple[str, ...] = ()) -> None:
-    """Every field of a routine config a finite number >= 0 (``whole`` ones whole numbers), and
-    its physics step in [0.1, 5] ms.
+def check_config(config: object, whole: tuple[str, ...] = (), timed: tuple[str, ...] = ()) -> None:
+    """Every field of a routine config a finite number >= 0 (``whole`` ones whole numbers), its
+    physics step in [0.1, 5] ms, and each ``timed`` field (a motion's duration or period) at
+    least one physics step long: a motion needs a step to move the set-point.
 
     Raises:
         InvalidValueError: The first field that is not, named ``episode.<field>``.
@@ -28,6 +29,10 @@ def check_config(config: object, whole: tuple[str, ...] = ()) -> None:
     step = getattr(config, "timestep_s", None)
     if step is not None and not 1e-4 <= step <= 0.005:
         raise InvalidValueError("episode.timestep_s", step, "a step in [0.0001, 0.005] s")
+    for name in timed:
+        value = getattr(config, name)
+        if step is not None and value < step:
+            raise InvalidValueError(f"episode.{name}", value, f">= one physics step ({step:g} s)")
 
 
 @dataclass(frozen=True)
@@ -80,7 +85,19 @@ class EpisodeConfig:
     search_timeout_s: float = 60.0  # assumed
 
     def __post_init__(self) -> None:
-        check_config(self, whole=("shake_swings",))
+        check_config(
+            self,
+            whole=("shake_swings",),
+            timed=(
+                "approach_s",
+                "close_timeout_s",
+                "small_lift_s",
+                "lift_s",
+                "shake_period_s",
+                "release_s",
+                "search_dwell_s",
+            ),
+        )
         if not 0 < self.search_step_fraction < 0.5:
             raise InvalidValueError(
                 "episode.search_step_fraction", self.search_step_fraction, "in (0, 0.5)"

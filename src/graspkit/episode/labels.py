@@ -18,7 +18,7 @@ from graspkit.errors import UnknownNameError
 
 __all__ = ["HELD_FORCE_N", "LabelRule", "Labels", "compute_labels", "damage_mask", "finger_forces"]
 
-HELD_FORCE_N = 0.05  # total finger force on the object below which nothing is held, in [N]
+HELD_FORCE_N = 0.05  # assumed: total finger force on the object below which nothing is held [N]
 
 
 @dataclass(frozen=True)

@@ -30,9 +30,26 @@ if TYPE_CHECKING:
     from graspkit.world.backend import MujocoWorld
     from graspkit.world.parts.base import Drive
 
-__all__ = ["StepLoop"]
+__all__ = ["ReadingsView", "StepLoop"]
 
 _CLOCK_TOLERANCE_S = 1e-9  # a sample due at t is taken at the first step with k dt >= t - this
+
+
+class ReadingsView:
+    """What conditions and probes are handed: the latest calibrated readings, the controller
+    and the samples recorded so far. Not the world: nothing here reads the simulator's state.
+
+    Args:
+        loop: The running loop.
+    """
+
+    __slots__ = ("controller", "index", "recorded", "values")
+
+    def __init__(self, loop: StepLoop) -> None:
+        self.index = loop.index
+        self.values: Sequence[float] = loop.values  # the same list, updated in place
+        self.controller: object = loop.controller
+        self.recorded = loop.recorded
 
 
 class StepLoop:
@@ -103,6 +120,7 @@ class StepLoop:
         self.flags: set[str] = set()
         self.snapshot: np.ndarray | None = None
         self.k = 0
+        self.view = ReadingsView(self)
 
     # -- what conditions and controllers see -------------------------------------------------
 
@@ -188,7 +206,7 @@ class StepLoop:
             self.control_tick(phase, first=True)
         until = segment.until
         if until is not None:
-            until.arm(self)
+            until.arm(self.view)
         laws = [d.law for d in world.drives.values() if d.law is not None]
         damped, damping = world.damped, world.damping
         qvel, qfrc = data.qvel, data.qfrc_applied
@@ -221,7 +239,7 @@ class StepLoop:
                         raise SimulationError(f"physics diverged at t = {k * dt:.3f} s")
                     self.control_tick(phase, first=False)
                 if until is not None:
-                    fired = until.check(self)
+                    fired = until.check(self.view)
                     if fired is not None:
                         k += 1
                         break

@@ -72,7 +72,7 @@ def find_min_force(
 
     config = config or rig.config
     limit = rig.gripper.drive.max_force_n
-    start = rig.default_force_n * 2 if start_n is None else start_n
+    start = rig.default_force_n * 2 if start_n is None else start_n  # assumed: 2x the PID preset
     rig.check_force(start)
     while True:
         search = ForceStepDown(
@@ -86,7 +86,7 @@ def find_min_force(
         held = episode.labels.success
         if held or start >= limit:
             break
-        start = min(start * 1.5, limit)
+        start = min(start * 1.5, limit)  # assumed: 1.5x per restart
     commanded = search.steps[-1][0] if search.steps and held else math.nan
     return MinForceResult(
         min_force_n=search.min_force_n if held else math.nan,

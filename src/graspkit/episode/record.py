@@ -102,4 +102,5 @@ def _command_log(log: list[tuple[int, str, tuple[float, ...]]], n: int) -> Comma
     for start, name, v in log:
         mode[start:] = modes.index(name)
         values[start:, : len(v)] = v
+        values[start:, len(v) :] = np.nan  # a narrower command leaves no stale values
     return CommandLog(modes, mode, values)

@@ -256,7 +256,7 @@ def simulate(
         leaving = i + 1 == len(routine) or routine[i + 1].phase is not segment.phase
         for probe in setup.probes:
             if leaving and probe.after is segment.phase:
-                probes[probe.name] = probe(loop)
+                probes[probe.name] = probe(loop.view)
     arrays = loop.finish()
     columns = {c: arrays.truth[:, i] for i, c in enumerate(world.columns)}
     initial = {c: float(world.initial_truth[i]) for i, c in enumerate(world.columns)}

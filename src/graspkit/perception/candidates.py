@@ -18,6 +18,7 @@ import numpy as np
 
 from graspkit.errors import InvalidValueError
 from graspkit.perception.heightmap import HeightMap
+from graspkit.trace.atomic import atomic_file
 
 __all__ = [
     "GREEN_FRACTION",
@@ -175,9 +176,7 @@ def draw_candidates(
     ax.set_ylabel("y [m]")
     ax.set_title(f"height map and {len(candidates)} grasp candidates")
     ax.set_aspect("equal")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=120)
-    return out
+    return atomic_file(out, lambda tmp: fig.savefig(tmp, format="png", dpi=120))
 
 
 def _check_pattern(opening_m: float, finger_width_m: float, threshold_m: float) -> None:

@@ -12,6 +12,7 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -32,6 +33,10 @@ from graspkit.world.parts import CarriageMount, PlacedObject, PlacedObjects, Sup
 from graspkit.world.parts.base import ScenePart
 from graspkit.world.parts.objects import quat_about_z
 from graspkit.world.scene import PhysicsOptions, compose
+
+if TYPE_CHECKING:
+    from graspkit.catalog.spec import ObjectSpec
+    from graspkit.episode.min_force import MinForceResult
 
 __all__ = ["GRASP_PHASES", "MIN_FORCE_PHASES", "JawRig", "SceneOptions", "jaw_routine"]
 
@@ -225,6 +230,14 @@ class JawRig:
                 "force", force_n, f"a force in (0, {limit:g}] N for rig {self.name!r}"
             )
 
+    def min_force(
+        self, obj: ObjectSpec, config: Any, seed: int, start_n: float | None
+    ) -> MinForceResult:
+        """Seed 003's minimum-force search on this gripper."""
+        from graspkit.episode.min_force import find_min_force
+
+        return find_min_force(self, obj, config, seed, start_n)
+
     def catalog(self, extra: str | Path | None = None) -> Catalog:
         """The built-in object catalog, plus a user's file."""
         return load_catalog(extra)
@@ -255,7 +268,7 @@ class JawRig:
             support
             + 2 * obj.half_height_m
             + gripper.pad_half_size_m[2]
-            + 0.03
+            + 0.03  # assumed: start 30 mm above the grasp height
             + gripper.wrist_to_pad_m,
         )
         parts: list[ScenePart] = [

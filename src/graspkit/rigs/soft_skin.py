@@ -9,9 +9,10 @@ alone in the tray (``graspkit grasp OBJECT --rig soft-skin``).
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -20,9 +21,9 @@ from graspkit.catalog.loader import extend_catalog
 from graspkit.control.base import Controller, Passive
 from graspkit.episode.labels import LabelRule
 from graspkit.episode.phases import Phase
-from graspkit.episode.runner import Episode, EpisodeResult, EpisodeSetup, Probe
+from graspkit.episode.runner import Episode, EpisodeResult, EpisodeSetup, ObjectPose, Probe
 from graspkit.errors import InvalidValueError, UnknownNameError
-from graspkit.learn.paper import PAPER_DATASET
+from graspkit.learn.paper import PAPER_DATASET, PAPER_NOVEL_OBJECTS
 from graspkit.rigs.base import ControllerFactory, RigSupport
 from graspkit.rigs.controllers import only_options
 from graspkit.sensors.adc import Adc
@@ -33,12 +34,15 @@ from graspkit.soft.live import LivePrediction, load_live_predictor
 from graspkit.soft.placement import TRAY, campaign_objects
 from graspkit.soft.plan import STUDIES, GraspPlan, plan_grasp, plan_rng
 from graspkit.soft.routine import SCALE, soft_routine
-from graspkit.soft.skin import Skin
+from graspkit.soft.skin import SAMPLE_RATE_HZ, Skin
 from graspkit.world.grippers.soft_sma import TORSION_M, SmaFingers, SoftGripperSpec
 from graspkit.world.parts import CarriageMount, PlacedObjects
 from graspkit.world.parts.base import ScenePart
 from graspkit.world.parts.mount import ServoJoint
 from graspkit.world.scene import PhysicsOptions, compose
+
+if TYPE_CHECKING:
+    from graspkit.learn import GraspDataset, Training
 
 __all__ = ["SOFT_SKIN", "SoftSkinRig"]
 
@@ -54,10 +58,11 @@ ARM_SERVOS = {
 SCALE_CAPACITY_N = 20.0  # assumed: a 2 kg kitchen scale
 
 
-def skin_unit(seed: int) -> Skin:
-    """The campaign's one pair of skins: its IMU biases and gauge spread are drawn once per
-    campaign seed, not per grasp (seed 004 ran one gripper through all 2,585 grasps)."""
-    return Skin.build(np.random.default_rng(np.random.SeedSequence([seed, 1])))
+def skin_unit(seed: int, rate_hz: float = SAMPLE_RATE_HZ) -> Skin:
+    """The campaign's one pair of skins, sampled at ``rate_hz``: its IMU biases and gauge
+    spread are drawn once per campaign seed, not per grasp (seed 004 ran one gripper through
+    all 2,585 grasps)."""
+    return Skin.build(np.random.default_rng(np.random.SeedSequence([seed, 1])), rate_hz=rate_hz)
 
 
 def _passive(force_n: float, options: Mapping[str, str], max_force_n: float) -> Controller:
@@ -138,12 +143,24 @@ class SoftSkinRig:
         return plan_grasp(0, setup.seed, "main", self.gripper, setup.obj)
 
     def build(self, setup: EpisodeSetup) -> Episode:
-        """Tray, objects, arm and gripper; the skin (one unit per campaign) and the scale."""
+        """Tray, objects, arm and gripper; the skin (one unit per campaign) and the scale.
+
+        Raises:
+            InvalidValueError: A setup field this rig does not take (its routine runs whole;
+                its plan places the objects and the scene).
+        """
+        for name, value, default in (
+            ("phases", setup.phases, None),
+            ("pose", setup.pose, ObjectPose()),
+            ("scene", setup.scene, None),
+        ):
+            if value != default:
+                raise InvalidValueError(f"setup.{name}", value, f"{default} on {self.name}")
         config: SoftConfig = setup.config if setup.config is not None else self.config
         plan = self.plan(setup)
         g, target = self.gripper, plan.target
         reach = g.wrist_to_base_m + g.root_drop_m  # wrist to finger roots
-        above = target.top_z_m + reach + g.finger_length_m + 0.04
+        above = target.top_z_m + reach + g.finger_length_m + 0.04  # assumed: 40 mm clear
         parts: list[ScenePart] = [
             TRAY,
             PlacedObjects(plan.objects, base_z_m=TRAY.floor_z_m, torsion_m=TORSION_M),
@@ -153,8 +170,8 @@ class SoftSkinRig:
                 wrist_axis=(0.0, 0.0, 1.0),
                 wrist_rad=target.yaw_rad,
                 servos=ARM_SERVOS,
-                housing_size_m=(0.02, 0.012),
-                housing_mass_kg=0.2,
+                housing_size_m=(0.02, 0.012),  # assumed: servo housing radius, half-height
+                housing_mass_kg=0.2,  # assumed
                 group=1,
             ),
             SmaFingers(g, config.timestep_s),
@@ -166,7 +183,11 @@ class SoftSkinRig:
         scale: Sensor = load_cell(
             SCALE, "scale_n", calibration, config.scale_hz, SCALE_CAPACITY_N, scale_adc
         )
-        sensors = [*skin_unit(plan.seed).sensors(plan.index), scale, *setup.instruments]
+        sensors = [
+            *skin_unit(plan.seed, config.record_hz).sensors(plan.index),
+            scale,
+            *setup.instruments,
+        ]
         rule = LabelRule(
             finger_forces=("l_object_force", "r_object_force"),
             rise_m=config.held_rise_m,
@@ -211,12 +232,52 @@ class SoftSkinRig:
         )
 
     def campaign_reference(self) -> dict[str, object] | None:
-        """Seed 004's data set (sec. VI): 2,585 grasps, success and stability rates."""
+        """Seed 004's data set (sec. VI): 2,585 grasps, success and stability rates, and its
+        live predictions' accuracy (sec. VII-E)."""
         return {
             "grasps": PAPER_DATASET["n_grasps"],
             "success_rate": PAPER_DATASET["success_rate"],
             "stability_rate": PAPER_DATASET["stability_rate"],
+            "live_prediction": {  # sec. VII-E: live, on novel objects
+                "success_accuracy": PAPER_NOVEL_OBJECTS["success_accuracy"],
+                "stability_accuracy": PAPER_NOVEL_OBJECTS["stability_accuracy"],
+                "on": "novel objects",
+            },
         }
+
+    def open_dataset(self, path: str | Path) -> GraspDataset:
+        """A campaign folder, a recordings folder (``labels.csv``) or a saved data set."""
+        from graspkit.soft.study import open_dataset
+
+        return open_dataset(path)
+
+    def study(
+        self,
+        dataset: GraspDataset,
+        *,
+        location: GraspDataset | None,
+        models: Sequence[str],
+        seed: int,
+        training: Training,
+        curves: bool,
+        ablation: bool,
+        phases: Sequence[str],
+        progress: Callable[[str, int, int], None] | None,
+    ) -> dict[str, Any]:
+        """Seed 004's study: Table I, stability, Figs. 4, 7, 8 and 11, novel objects."""
+        from graspkit.soft.study import soft_skin_study
+
+        return soft_skin_study(
+            dataset,
+            location=location,
+            models=models,
+            seed=seed,
+            training=training,
+            curves=curves,
+            ablation=ablation,
+            phases=phases,
+            progress=progress,
+        )
 
     def check_predictor(self, path: str) -> None:
         """Load the live predictor (a bad folder fails here)."""
@@ -241,7 +302,6 @@ class SoftSkinRig:
             "default_force_n": None,
             "max_force_n": None,
             "commands": sorted(self.supports.commands),
-            "channels": channels,
         }
 
 

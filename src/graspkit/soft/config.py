@@ -64,10 +64,27 @@ class SoftConfig:
     scale_bits: int = 24
 
     def __post_init__(self) -> None:
-        check_config(self, whole=("swings", "scale_bits"))
-        for name in ("record_hz", "scale_hz", "close_s", "small_lift_s"):
+        check_config(
+            self,
+            whole=("swings", "scale_bits"),
+            timed=(
+                "approach_s",
+                "close_s",
+                "small_lift_s",
+                "lift_s",
+                "swing_period_s",
+                "release_s",
+            ),
+        )
+        for name in ("descend_m_s", "wrist_speed_deg_s"):
             if not getattr(self, name) > 0:
                 raise InvalidValueError(f"episode.{name}", getattr(self, name), "> 0")
+        step_hz = 1.0 / self.timestep_s
+        for name in ("record_hz", "scale_hz"):  # a sensor samples at most once a physics step
+            if not 0 < getattr(self, name) <= step_hz:
+                raise InvalidValueError(
+                    f"episode.{name}", getattr(self, name), f"in (0, {step_hz:g}] Hz"
+                )
         if not 8 <= self.scale_bits <= 24:
             raise InvalidValueError("episode.scale_bits", self.scale_bits, "8 to 24 bits")
 

@@ -50,6 +50,7 @@ def soft_routine(
             motions={"mount.z": Slew(-c.descend_m_s, lowest)},
             until=ReadingRise(SCALE, c.scale_trigger_n, event="scale_contact"),
         ),
+        # assumed: 0.2 s to back off
         Segment(Phase.DESCEND, 0.2, motions={"mount.z": Ramp(by=c.back_off_m)}, label="back off"),
         Segment(Phase.CLOSE, c.close_s, commands={"sma": HeatCommand(False)}),
         Segment(Phase.SMALL_LIFT, c.small_lift_s, motions={"mount.z": Ramp(by=c.small_lift_m)}),

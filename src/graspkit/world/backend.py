@@ -1,4 +1,5 @@
-"""The MuJoCo backend: compile a composed scene, bind its drives, step, read truth.
+"""The MuJoCo backend: compile a composed scene, bind its drives, read truth; the episode loop
+steps it.
 
 Generic: it names no part. Ground truth is MuJoCo's own sensors (the parts' truth channels),
 so one copy of ``sensordata`` per step is the whole truth snapshot.
@@ -11,7 +12,7 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 
-from graspkit.errors import InvalidValueError, SimulationError, UnknownNameError
+from graspkit.errors import InvalidValueError, UnknownNameError
 from graspkit.world.parts.base import Drive
 from graspkit.world.scene import Scene
 
@@ -81,29 +82,9 @@ class MujocoWorld:
         self.initial_truth = self.data.sensordata.copy()
 
     @property
-    def time_s(self) -> float:
-        """Simulation time in [s]."""
-        return float(self.data.time)
-
-    @property
     def timestep_s(self) -> float:
         """Physics step in [s]."""
         return float(self.model.opt.timestep)
-
-    def step(self) -> None:
-        """Advance the physics by one step: drive laws and open-loop controls, explicit damping,
-        ``physics_step``."""
-        ctrl = self.data.ctrl
-        for drive in self.drives.values():
-            law = drive.law
-            if law is not None:
-                law()
-            for index, values in drive.tracks(1):
-                ctrl[index] = values[0]
-            drive.advance(1)
-        if self.damped:
-            np.multiply(self.data.qvel, self.damping, out=self.data.qfrc_applied)
-        self.physics_step(self.model, self.data)
 
     def actuator_id(self, name: str) -> int:
         """Index of an actuator (``data.ctrl``) by name."""
@@ -139,11 +120,6 @@ class MujocoWorld:
         except KeyError:
             raise UnknownNameError("truth channel", name, self.truth_index) from None
         return view
-
-    def check_finite(self) -> None:
-        """Raise ``SimulationError`` if the state has diverged."""
-        if not (np.all(np.isfinite(self.data.qpos)) and np.all(np.isfinite(self.data.qvel))):
-            raise SimulationError(f"physics diverged at t = {self.time_s:.3f} s")
 
     def _lookup(self, kind: mujoco.mjtObj, name: str, what: str) -> int:
         index = mujoco.mj_name2id(self.model, kind, name)

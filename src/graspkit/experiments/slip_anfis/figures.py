@@ -11,14 +11,24 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 
 from graspkit.episode.phases import PHASE_CODES, Phase
 from graspkit.experiments.slip_anfis.pull import PullTrial
 from graspkit.experiments.slip_anfis.trials import ControlTrial
 from graspkit.slip.detector import THRESHOLD_V
 from graspkit.slip.stft import spectrogram
+from graspkit.trace.atomic import atomic_file
 
 __all__ = ["loading_figure", "pull_figure", "stft_figure", "trial_figure"]
+
+
+def _save(fig: Figure, path: Path) -> Path:
+    """Write a PNG whole or not at all, then free the figure."""
+    try:
+        return atomic_file(path, lambda tmp: fig.savefig(tmp, format="png", dpi=110))
+    finally:
+        plt.close(fig)
 
 
 def _mark(ax: Axes, t: float, label: str, colour: str) -> None:
@@ -68,9 +78,7 @@ def pull_figure(trial: PullTrial, path: Path) -> Path:
         f"({trial.surface}); lead {1e3 * trial.lead_s:.0f} ms",
         fontsize=9,
     )
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def stft_figure(trial: PullTrial, path: Path) -> Path:
@@ -110,9 +118,7 @@ def stft_figure(trial: PullTrial, path: Path) -> Path:
     fig.suptitle(
         f"STFT of the slip sensor, block pulled at {1e3 * trial.speed_m_s:g} mm/s", fontsize=9
     )
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def loading_figure(trial: PullTrial, path: Path) -> Path:
@@ -137,9 +143,7 @@ def loading_figure(trial: PullTrial, path: Path) -> Path:
         ax.set_title(f"{title}: {pos} above +0.13, {neg} below -0.13", fontsize=8)
         ax.set_xlabel("time [s]")
     axes[0].set_ylabel("detail coefficient [V]")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def trial_figure(trial: ControlTrial, path: Path) -> Path:
@@ -172,6 +176,4 @@ def trial_figure(trial: ControlTrial, path: Path) -> Path:
         f"F_max={trial.f_max_n:.2f} N slip={trial.slip_mm:.1f} mm",
         fontsize=9,
     )
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
