@@ -5,6 +5,7 @@ Messages are one line, name the offending value and list the valid choices.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -15,6 +16,7 @@ __all__ = [
     "InvalidValueError",
     "SimulationError",
     "UnknownNameError",
+    "require_positive",
 ]
 
 
@@ -75,3 +77,15 @@ class CatalogError(GraspkitError):
 
 class SimulationError(GraspkitError):
     """The physics went wrong (diverged, NaN state)."""
+
+
+def require_positive(obj: object, prefix: str, names: Iterable[str]) -> None:
+    """Each named attribute of ``obj`` a finite number > 0.
+
+    Raises:
+        InvalidValueError: The first that is not, named ``<prefix>.<name>``.
+    """
+    for name in names:
+        value = getattr(obj, name)
+        if not (isinstance(value, int | float) and 0 < value < math.inf):
+            raise InvalidValueError(f"{prefix}.{name}", value, "a positive number")

@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass
 
 from graspkit.control.command import DriveMode, GripCommand
-from graspkit.errors import InvalidValueError
+from graspkit.errors import require_positive
 
 __all__ = ["JawDrive", "JawDriveSpec"]
 
@@ -42,20 +42,21 @@ class JawDriveSpec:
     jaw_damping_n_s_per_m: float = 20.0  # assumed
 
     def __post_init__(self) -> None:
-        for name in (
-            "max_force_n",
-            "link_length_m",
-            "max_motor_speed_rad_s",
-            "servo_kp_n_per_m",
-            "servo_kd_n_s_per_m",
-            "close_speed_m_s",
-            "open_speed_m_s",
-            "jaw_armature_kg",
-            "jaw_damping_n_s_per_m",
-        ):
-            value = getattr(self, name)
-            if not (isinstance(value, int | float) and 0 < value < math.inf):
-                raise InvalidValueError(f"gripper.drive.{name}", value, "a positive number")
+        require_positive(
+            self,
+            "gripper.drive",
+            (
+                "max_force_n",
+                "link_length_m",
+                "max_motor_speed_rad_s",
+                "servo_kp_n_per_m",
+                "servo_kd_n_s_per_m",
+                "close_speed_m_s",
+                "open_speed_m_s",
+                "jaw_armature_kg",
+                "jaw_damping_n_s_per_m",
+            ),
+        )
 
 
 class JawDrive:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from graspkit.errors import InvalidValueError
+from graspkit.errors import require_positive
 
 __all__ = ["SmaCoil", "SmaSpec"]
 
@@ -30,10 +30,7 @@ class SmaSpec:
     max_torque_n_m: float = 0.028  # assumed: opens each joint 0.4 rad against its spring
 
     def __post_init__(self) -> None:
-        for name in ("heating_s", "cooling_s", "max_torque_n_m"):
-            value = getattr(self, name)
-            if not (isinstance(value, int | float) and 0 < value < math.inf):
-                raise InvalidValueError(f"sma.{name}", value, "a positive number")
+        require_positive(self, "sma", ("heating_s", "cooling_s", "max_torque_n_m"))
 
 
 class SmaCoil:

@@ -27,7 +27,7 @@ from enum import StrEnum
 
 import numpy as np
 
-from graspkit.errors import InvalidValueError
+from graspkit.errors import InvalidValueError, require_positive
 from graspkit.sensors.adc import Adc
 from graspkit.sensors.circuits import VoltageDivider
 from graspkit.sensors.transducers import FsrPowerLaw
@@ -75,9 +75,7 @@ class SkinModel:
     sliding_m_s: float = 1e-4
 
     def __post_init__(self) -> None:
-        for name, value in asdict(self).items():
-            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
-                raise InvalidValueError(f"skin.{name}", value, "a positive number")
+        require_positive(self, "skin", asdict(self))
 
 
 class FaultKind(StrEnum):

@@ -6,7 +6,6 @@ Frames: the gripper hangs ``wrist_to_pad_m`` below the mount's wrist axis and sq
 
 from __future__ import annotations
 
-import math
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -16,7 +15,7 @@ import numpy as np
 
 from graspkit.catalog.spec import ObjectSpec
 from graspkit.control.command import Command, GripCommand
-from graspkit.errors import InvalidValueError
+from graspkit.errors import InvalidValueError, require_positive
 from graspkit.mechanics.flesh import FleshChain, flesh_chain
 from graspkit.mechanics.jaw_drive import JawDrive, JawDriveSpec
 from graspkit.world.mjcf import Mjcf
@@ -56,16 +55,17 @@ class ParallelGripperSpec:
     drive: JawDriveSpec = field(default_factory=JawDriveSpec)
 
     def __post_init__(self) -> None:
-        for name in (
-            "max_opening_m",
-            "pad_stiffness_n_per_m",
-            "pad_damping_n_s_per_m",
-            "contact_patch_radius_m",
-            "wrist_to_pad_m",
-        ):
-            value = getattr(self, name)
-            if not (isinstance(value, int | float) and 0 < value < math.inf):
-                raise InvalidValueError(f"gripper.{name}", value, "a positive number")
+        require_positive(
+            self,
+            "gripper",
+            (
+                "max_opening_m",
+                "pad_stiffness_n_per_m",
+                "pad_damping_n_s_per_m",
+                "contact_patch_radius_m",
+                "wrist_to_pad_m",
+            ),
+        )
         if len(self.pad_half_size_m) != 3 or min(self.pad_half_size_m) <= 0:
             raise InvalidValueError(
                 "gripper.pad_half_size_m", self.pad_half_size_m, "3 positive sizes"

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from graspkit.control.command import Command, HeatCommand
-from graspkit.errors import InvalidValueError
+from graspkit.errors import InvalidValueError, require_positive
 from graspkit.mechanics.sma import SmaCoil, SmaSpec
 from graspkit.world.mjcf import Mjcf
 from graspkit.world.mjcf import mjcf_number as _f
@@ -78,21 +78,22 @@ class SoftGripperSpec:
     def __post_init__(self) -> None:
         if not (isinstance(self.segments, int) and 1 <= self.segments <= 6):
             raise InvalidValueError("soft_gripper.segments", self.segments, "1 to 6")
-        for name in (
-            "segment_length_m",
-            "finger_width_m",
-            "finger_thickness_m",
-            "base_gap_m",
-            "stiffness_n_m_rad",
-            "damping_n_m_s_rad",
-            "armature_kg_m2",
-            "friction",
-            "wrist_to_base_m",
-            "root_drop_m",
-        ):
-            value = getattr(self, name)
-            if not (isinstance(value, int | float) and 0 < value < math.inf):
-                raise InvalidValueError(f"soft_gripper.{name}", value, "a positive number")
+        require_positive(
+            self,
+            "soft_gripper",
+            (
+                "segment_length_m",
+                "finger_width_m",
+                "finger_thickness_m",
+                "base_gap_m",
+                "stiffness_n_m_rad",
+                "damping_n_m_s_rad",
+                "armature_kg_m2",
+                "friction",
+                "wrist_to_base_m",
+                "root_drop_m",
+            ),
+        )
 
     @property
     def finger_length_m(self) -> float:
